@@ -1,1 +1,43 @@
-//! placeholder
+//! # entrobot-sim
+//!
+//! The simulator of entrobot: a square robot with four floor sensors in a white rectangular
+//! arena with a dark border (`RobotWorld`), the paper's on-policy Monte Carlo learner
+//! (`PaperLearner`), the learning trial that produces a `PolicyHistory`, and frozen-policy
+//! rollouts. Every number follows `SPEC.md` of the project; every modelling **Choice** there is
+//! a field of [`WorldParams`] or [`LearnerParams`] with the paper's reading as default.
+//!
+//! What this crate is **not**: it computes no entropy and writes no files. The lab crate joins
+//! the simulator to the information-theory toolkit and to the outputs.
+//!
+//! ## Reproducibility
+//!
+//! Randomness comes only from [`Stream`] generators (Xoshiro256++, a portable named algorithm)
+//! seeded by [`stream_seed`] from `(master seed, purpose, indices)`. A learning trial and an
+//! evaluation run each use two streams: `world` (motion noise) and `agent` (explore and RAND
+//! draws). Results therefore do not depend on thread count or execution order, and the same
+//! world noise is seen whatever the learner does. The first values of seeded trials are pinned
+//! by the `value_stability` tests.
+//!
+//! ## Units
+//!
+//! Lengths in cm, angles in radians (counter-clockwise from +x), rewards in points.
+#![deny(missing_docs)]
+
+pub mod env;
+pub mod learner;
+pub mod policy;
+pub mod robot;
+pub mod rollout;
+pub mod seeding;
+pub mod world;
+
+pub use env::{Environment, Step};
+pub use learner::{
+    LearnerKind, LearnerParams, LearningParams, LearningStep, LearningTrial, PaperLearner,
+    PolicyHistory, PolicyRecord, UpdateRule, run_learning_trial,
+};
+pub use policy::{ParsePolicyError, Policy};
+pub use robot::{Action, SensorState};
+pub use rollout::{RolloutStep, rollout};
+pub use seeding::{Stream, StreamKind, StreamPath, stream, stream_seed};
+pub use world::{ForwardStop, ParamError, Pose, RobotWorld, WorldParams, wrap_angle};

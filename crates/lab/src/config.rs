@@ -1,0 +1,296 @@
+//! The experiment configuration: the TOML file's sections and keys, their defaults (the
+//! paper's), and their validation.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use entrobot_sim::{
+    ForwardStop, LearnerParams, LearningParams, ParamError, UpdateRule, WorldParams,
+};
+use serde::{Deserialize, Serialize};
+
+/// The frozen-policy evaluation protocol (SPEC §6), the `[evaluation]` section.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct EvaluationParams {
+    /// Frozen runs per policy (`1` is the paper's protocol).
+    pub runs: u64,
+    /// Moves per run.
+    pub moves: u64,
+}
+
+impl Default for EvaluationParams {
+    fn default() -> Self {
+        EvaluationParams {
+            runs: 100,
+            moves: 200,
+        }
+    }
+}
+
+/// A whole experiment: the master seed and the four sections of a configuration file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExperimentConfig {
+    /// The master seed: it decides every random stream (SPEC §8).
+    pub seed: u64,
+    /// The robot world.
+    pub world: WorldParams,
+    /// The learning trial.
+    pub learning: LearningParams,
+    /// The learner.
+    pub learner: LearnerParams,
+    /// The evaluation runs.
+    pub evaluation: EvaluationParams,
+}
+
+impl Default for ExperimentConfig {
+    fn default() -> Self {
+        ExperimentConfig {
+            seed: 1,
+            world: WorldParams::default(),
+            learning: LearningParams::default(),
+            learner: LearnerParams::default(),
+            evaluation: EvaluationParams::default(),
+        }
+    }
+}
+
+/// A configuration that cannot be used. Its message is one line naming where and why.
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    /// The file could not be read.
+    #[error("cannot read configuration {path}: {source}")]
+    Read {
+        /// The file.
+        path: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML, or a key is unknown or has the wrong type.
+    #[error("{origin}:{line}: {key}{message}")]
+    Parse {
+        /// The file.
+        origin: String,
+        /// Line number, from 1 (0 if unknown).
+        line: usize,
+        /// The key, with a trailing `: `, when known.
+        key: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A value is out of range.
+    #[error("{origin}: {source}")]
+    Range {
+        /// The file or flag it came from.
+        origin: String,
+        /// The key and reason.
+        source: ParamError,
+    },
+}
+
+impl ExperimentConfig {
+    /// Reads and validates a configuration file.
+    pub fn from_file(path: &Path) -> Result<ExperimentConfig, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Read {
+            path: path.display().to_string(),
+            source,
+        })?;
+        let config = Self::from_toml_str(&text, &path.display().to_string())?;
+        config.validate(&path.display().to_string())?;
+        Ok(config)
+    }
+
+    /// Parses TOML text (keys absent from it keep their defaults); `origin` names the text in
+    /// errors. The result is not yet validated: apply command-line overrides, then call
+    /// [`ExperimentConfig::validate`].
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<ExperimentConfig, ConfigError> {
+        let line_of = |span: Option<std::ops::Range<usize>>| {
+            span.map_or(0, |s| {
+                text[..s.start.min(text.len())].matches('\n').count() + 1
+            })
+        };
+        let one_line = |m: &str| m.trim().replace('\n', "; ");
+        let de = toml::Deserializer::parse(text).map_err(|e| ConfigError::Parse {
+            origin: origin.to_string(),
+            line: line_of(e.span()),
+            key: String::new(),
+            message: one_line(e.message()),
+        })?;
+        serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let inner = e.inner();
+            ConfigError::Parse {
+                origin: origin.to_string(),
+                line: line_of(inner.span()),
+                key: if path == "." || path.is_empty() {
+                    String::new()
+                } else {
+                    format!("{path}: ")
+                },
+                message: one_line(inner.message()),
+            }
+        })
+    }
+
+    /// Checks every value; the error names the key and the reason.
+    pub fn validate(&self, origin: &str) -> Result<(), ConfigError> {
+        let range = |source| ConfigError::Range {
+            origin: origin.to_string(),
+            source,
+        };
+        self.world.validate().map_err(range)?;
+        self.learning.validate().map_err(range)?;
+        if self.evaluation.runs == 0 {
+            return Err(range(ParamError::new(
+                "evaluation.runs",
+                0,
+                "must be at least 1",
+            )));
+        }
+        if self.evaluation.moves == 0 {
+            return Err(range(ParamError::new(
+                "evaluation.moves",
+                0,
+                "must be at least 1",
+            )));
+        }
+        Ok(())
+    }
+
+    /// The configuration as commented TOML that [`ExperimentConfig::from_toml_str`] reads
+    /// back to the same value.
+    pub fn to_commented_toml(&self) -> String {
+        let w = &self.world;
+        let opt = |key: &str, v: Option<f64>, what: &str| match v {
+            Some(v) => format!("{key} = {}\n", fmt_f64(v)),
+            None => format!("# {key} = {}          # unset: {what}\n", fmt_f64(0.0)),
+        };
+        let stop = match w.forward_stop {
+            ForwardStop::First => "first",
+            ForwardStop::Both => "both",
+        };
+        let update = match self.learner.update {
+            UpdateRule::EveryMove => "every-move",
+            UpdateRule::OnReward => "on-reward",
+        };
+        let mut s = String::new();
+        let _ = write!(
+            s,
+            "\
+# entrobot configuration. Every value shown is the default, which reproduces the paper.
+# Lengths in cm, angles in radians, rewards in points.
+
+# Master seed: decides every random stream (SPEC §8).
+seed = {seed}
+
+[world]
+arena_width = {aw}         # white area along x
+arena_height = {ah}        # white area along y
+robot_width = {rw}          # side of the square robot
+max_forward = {mf}         # longest forward move before noise
+edge_margin = {em}          # a forward move stops this far past the edge
+forward_noise_max = {fn_}    # overshoot drawn from U[0, forward_noise_max)
+turn_noise_max = {tn}      # turn error drawn from U[-turn_noise_max, turn_noise_max)
+# Choices (SPEC): where the paper is ambiguous, the default is its reading.
+sensor_inset = {si}          # sensors this far inside each corner (paper: at the corners)
+forward_stop = \"{stop}\"      # \"first\": a move ends when the first front sensor is past the edge; \"both\"
+{sx}{sy}start_heading = {sh}         # start heading, counter-clockwise from +x
+
+[learning]
+moves = {lm}                # moves in the learning trial, counted from 0
+episode_length = {el}         # move t explores when t mod episode_length == 0
+
+[learner]
+kind = \"paper\"             # on-policy Monte Carlo control with one-step sample means (SPEC §5)
+update = \"{update}\"        # re-evaluate the policy after \"every-move\" or only \"on-reward\"
+
+[evaluation]
+runs = {er}                # frozen runs per policy (1 = the paper's protocol)
+moves = {ev}               # moves per run
+",
+            seed = self.seed,
+            aw = fmt_f64(w.arena_width),
+            ah = fmt_f64(w.arena_height),
+            rw = fmt_f64(w.robot_width),
+            mf = fmt_f64(w.max_forward),
+            em = fmt_f64(w.edge_margin),
+            fn_ = fmt_f64(w.forward_noise_max),
+            tn = fmt_f64(w.turn_noise_max),
+            si = fmt_f64(w.sensor_inset),
+            sx = opt("start_x", w.start_x, "centre of the arena"),
+            sy = opt("start_y", w.start_y, "centre of the arena"),
+            sh = fmt_f64(w.start_heading),
+            lm = self.learning.moves,
+            el = self.learning.episode_length,
+            er = self.evaluation.runs,
+            ev = self.evaluation.moves,
+        );
+        s
+    }
+}
+
+/// A float as TOML: always with a decimal point, shortest round-trip digits.
+fn fmt_f64(v: f64) -> String {
+    let s = format!("{v:?}");
+    if s.contains(['.', 'e', 'i', 'n']) {
+        s
+    } else {
+        format!("{s}.0")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn commented_default_reads_back() {
+        let d = ExperimentConfig::default();
+        let back = ExperimentConfig::from_toml_str(&d.to_commented_toml(), "t").unwrap();
+        assert_eq!(back, d);
+        let mut c = d.clone();
+        c.world.start_x = Some(20.0);
+        c.learner.update = UpdateRule::OnReward;
+        c.world.forward_stop = ForwardStop::Both;
+        let back = ExperimentConfig::from_toml_str(&c.to_commented_toml(), "t").unwrap();
+        assert_eq!(back, c);
+    }
+
+    #[test]
+    fn errors_name_the_key() {
+        let e = ExperimentConfig::from_toml_str("[world]\nfoo = 1\n", "c.toml").unwrap_err();
+        let m = e.to_string();
+        assert!(m.contains("foo") && m.starts_with("c.toml:2"), "{m}");
+        let e = ExperimentConfig::from_toml_str("[world]\narena_width = \"x\"\n", "c.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("world.arena_width"), "{e}");
+        assert!(!e.contains('\n'));
+        let c = ExperimentConfig::from_toml_str("[world]\nturn_noise_max = nan\n", "c").unwrap();
+        let e = c.validate("c").unwrap_err().to_string();
+        assert!(e.contains("world.turn_noise_max"), "{e}");
+        let c = ExperimentConfig::from_toml_str("[world]\nrobot_width = 120.0\n", "c").unwrap();
+        assert!(
+            c.validate("c")
+                .unwrap_err()
+                .to_string()
+                .contains("world.robot_width")
+        );
+        let c = ExperimentConfig::from_toml_str("[learning]\nmoves = 0\n", "c").unwrap();
+        assert!(
+            c.validate("c")
+                .unwrap_err()
+                .to_string()
+                .contains("learning.moves")
+        );
+        let e = ExperimentConfig::from_toml_str("seed = [", "c")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("c:1"), "{e}");
+        let e = ExperimentConfig::from_toml_str("seed = -1", "c")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("seed"), "{e}");
+    }
+}

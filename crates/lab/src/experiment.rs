@@ -1,0 +1,240 @@
+//! The experiment protocol: the learning trial (SPEC §5), frozen-policy evaluation of every
+//! policy of its history (SPEC §6), the measures and predictions (SPEC §7) and the findings
+//! (SPEC §9).
+
+use std::time::Instant;
+
+use entrobot_sim::{
+    Environment, PaperLearner, Policy, PolicyRecord, Pose, RobotWorld, RolloutStep, SensorState,
+    StreamKind, StreamPath, learner::LearningTrial, rollout, run_learning_trial, stream,
+    stream_seed,
+};
+use rayon::prelude::*;
+
+use crate::config::ExperimentConfig;
+use crate::findings::{self, Finding, PolicyPoint};
+use crate::measures::{Measure, Prediction, RunCounts, RunMeasures, predict};
+use crate::stats::Estimate;
+
+/// Runs learning trial `trial` of `config` (seeded from `(config.seed, trial)`). The
+/// configuration must be valid.
+pub fn learning_trial(config: &ExperimentConfig, trial: u64) -> LearningTrial<Pose> {
+    let mut world = world(config);
+    let mut learner = PaperLearner::new(world.n_states(), world.n_actions(), config.learner.update);
+    let path = StreamPath::Learning { trial };
+    let mut agent = stream(config.seed, StreamKind::Agent, path);
+    run_learning_trial(
+        &mut world,
+        &mut learner,
+        &config.learning,
+        stream_seed(config.seed, StreamKind::World, path),
+        &mut agent,
+    )
+}
+
+fn world(config: &ExperimentConfig) -> RobotWorld {
+    RobotWorld::new(&config.world).expect("the configuration was validated")
+}
+
+/// Runs `policy` frozen once: evaluation run `run` of policy `number` of trial `trial`, with
+/// its own two streams. Calls `on_step` for every move.
+pub fn evaluation_run(
+    config: &ExperimentConfig,
+    policy: &Policy,
+    trial: u64,
+    number: u64,
+    run: u64,
+    on_step: impl FnMut(RolloutStep<Pose>),
+) {
+    let mut world = world(config);
+    let path = StreamPath::Evaluation {
+        trial,
+        policy: number,
+        run,
+    };
+    let mut agent = stream(config.seed, StreamKind::Agent, path);
+    rollout(
+        &mut world,
+        policy,
+        stream_seed(config.seed, StreamKind::World, path),
+        &mut agent,
+        config.evaluation.moves,
+        on_step,
+    );
+}
+
+/// Counts of one frozen run.
+pub fn evaluation_counts(
+    config: &ExperimentConfig,
+    policy: &Policy,
+    trial: u64,
+    number: u64,
+    run: u64,
+) -> RunCounts {
+    let mut counts = RunCounts::default();
+    evaluation_run(config, policy, trial, number, run, |s| {
+        counts.push(s.state, s.action, s.reward)
+    });
+    counts
+}
+
+/// The evaluation of one policy over `config.evaluation.runs` frozen runs.
+#[derive(Debug, Clone)]
+pub struct PolicyEvaluation {
+    /// The measures of every run, in run order.
+    pub runs: Vec<RunMeasures>,
+    /// How often each state was met, pooled over all runs.
+    pub state_counts: [u64; SensorState::COUNT],
+}
+
+impl PolicyEvaluation {
+    /// Mean and spread of `m` over the runs.
+    pub fn estimate(&self, m: Measure) -> Estimate {
+        Estimate::of(self.runs.iter().map(|r| r.get(m)))
+    }
+
+    /// Every measure's estimate, indexed by [`Measure::index`].
+    pub fn estimates(&self) -> [Estimate; Measure::COUNT] {
+        Measure::ALL.map(|m| self.estimate(m))
+    }
+
+    /// The first run's measures: the paper's single-run values.
+    pub fn first(&self) -> &RunMeasures {
+        &self.runs[0]
+    }
+}
+
+/// Evaluates several policies of trial `trial` (given with their numbers), each over
+/// `config.evaluation.runs` runs, in parallel. The result is in input order and does not
+/// depend on the number of threads.
+pub fn evaluate_policies(
+    config: &ExperimentConfig,
+    trial: u64,
+    policies: &[(u64, &Policy)],
+) -> Vec<PolicyEvaluation> {
+    let runs = config.evaluation.runs;
+    let counts: Vec<RunCounts> = (0..policies.len() as u64 * runs)
+        .into_par_iter()
+        .map(|i| {
+            let (number, policy) = policies[(i / runs) as usize];
+            evaluation_counts(config, policy, trial, number, i % runs)
+        })
+        .collect();
+    counts
+        .chunks(runs as usize)
+        .map(|chunk| {
+            let mut state_counts = [0u64; SensorState::COUNT];
+            for c in chunk {
+                for (t, x) in state_counts.iter_mut().zip(c.states()) {
+                    *t += x;
+                }
+            }
+            PolicyEvaluation {
+                runs: chunk.iter().map(RunCounts::measures).collect(),
+                state_counts,
+            }
+        })
+        .collect()
+}
+
+/// One evaluated policy of a reproduction.
+#[derive(Debug, Clone)]
+pub struct EvaluatedPolicy {
+    /// The history entry (number, first move, `T`, policy).
+    pub record: PolicyRecord,
+    /// Its frozen runs.
+    pub evaluation: PolicyEvaluation,
+    /// The uniform-state prediction over the learning trial's visited states.
+    pub prediction: Prediction,
+    /// Every move of its first evaluation run.
+    pub trajectory: Vec<RolloutStep<Pose>>,
+}
+
+impl EvaluatedPolicy {
+    /// What the findings need of this policy.
+    pub fn point(&self) -> PolicyPoint {
+        PolicyPoint {
+            number: self.record.number,
+            first_move: self.record.first_move,
+            measures: self.evaluation.estimates(),
+            predicted_h_action: self.prediction.h_action,
+            fr_action: self.record.policy.get(SensorState::FR as usize),
+        }
+    }
+}
+
+/// Wall-clock seconds spent in each stage.
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct Timings {
+    /// The learning trial.
+    pub learning_s: f64,
+    /// All evaluation runs.
+    pub evaluation_s: f64,
+}
+
+/// A whole reproduction of the paper's experiment: one learning trial, every policy of its
+/// history evaluated, and the findings.
+#[derive(Debug, Clone)]
+pub struct Reproduction {
+    /// The configuration it ran with.
+    pub config: ExperimentConfig,
+    /// The trial index (0 for `reproduce`).
+    pub trial: u64,
+    /// The learning trial.
+    pub learning: LearningTrial<Pose>,
+    /// Every policy of the history, evaluated, in order.
+    pub policies: Vec<EvaluatedPolicy>,
+    /// The findings of SPEC §9 for this trial.
+    pub findings: Vec<Finding>,
+    /// Time spent.
+    pub timings: Timings,
+}
+
+/// Runs learning trial `trial` and evaluates every policy of its history. The configuration
+/// must be valid.
+pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
+    let t0 = Instant::now();
+    let learning = learning_trial(config, trial);
+    let t1 = Instant::now();
+    let records = &learning.history.records;
+    let inputs: Vec<(u64, &Policy)> = records
+        .iter()
+        .map(|r| (r.number as u64, &r.policy))
+        .collect();
+    let evaluations = evaluate_policies(config, trial, &inputs);
+    let policies: Vec<EvaluatedPolicy> = records
+        .iter()
+        .zip(evaluations)
+        .map(|(record, evaluation)| {
+            let mut trajectory = Vec::with_capacity(config.evaluation.moves as usize);
+            evaluation_run(
+                config,
+                &record.policy,
+                trial,
+                record.number as u64,
+                0,
+                |s| trajectory.push(s),
+            );
+            EvaluatedPolicy {
+                prediction: predict(&record.policy, &learning.visited),
+                record: record.clone(),
+                evaluation,
+                trajectory,
+            }
+        })
+        .collect();
+    let points: Vec<PolicyPoint> = policies.iter().map(EvaluatedPolicy::point).collect();
+    let findings = findings::decide(&points);
+    let t2 = Instant::now();
+    Reproduction {
+        config: config.clone(),
+        trial,
+        learning,
+        policies,
+        findings,
+        timings: Timings {
+            learning_s: (t1 - t0).as_secs_f64(),
+            evaluation_s: (t2 - t1).as_secs_f64(),
+        },
+    }
+}

@@ -1,0 +1,67 @@
+//! Summary statistics over runs: mean, standard error and the 95% half-width of SPEC §6.
+
+use serde::Serialize;
+
+/// The `z` of a two-sided 95% normal interval.
+pub const Z95: f64 = 1.96;
+
+/// Mean and spread of one measure over `n` runs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Estimate {
+    /// Number of runs.
+    pub n: u64,
+    /// Sample mean.
+    pub mean: f64,
+    /// Sample standard deviation (divisor `n − 1`); `None` when `n = 1`.
+    pub sd: Option<f64>,
+}
+
+impl Estimate {
+    /// The estimate of `values` (at least one).
+    pub fn of(values: impl IntoIterator<Item = f64>) -> Estimate {
+        // Two passes over a small buffer would allocate; Welford's update is exact enough and
+        // order-fixed, so results do not depend on threads.
+        let (mut n, mut mean, mut m2) = (0u64, 0.0f64, 0.0f64);
+        for x in values {
+            n += 1;
+            let d = x - mean;
+            mean += d / n as f64;
+            m2 += d * (x - mean);
+        }
+        Estimate {
+            n,
+            mean,
+            sd: (n > 1).then(|| (m2 / (n - 1) as f64).max(0.0).sqrt()),
+        }
+    }
+
+    /// Standard error `s / √n`, 0 when `n = 1` (SPEC §9).
+    pub fn se(&self) -> f64 {
+        self.sd.map_or(0.0, |s| s / (self.n as f64).sqrt())
+    }
+
+    /// The 95% half-width `1.96 · s / √n`, `None` when `n = 1`.
+    pub fn half_width(&self) -> Option<f64> {
+        self.sd.map(|_| Z95 * self.se())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn known_values() {
+        let e = Estimate::of([1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(e.mean, 2.5);
+        let sd = (5.0f64 / 3.0).sqrt();
+        assert!((e.sd.unwrap() - sd).abs() < 1e-15);
+        assert!((e.se() - sd / 2.0).abs() < 1e-15);
+        assert!((e.half_width().unwrap() - 1.96 * sd / 2.0).abs() < 1e-15);
+        let one = Estimate::of([7.0]);
+        assert_eq!(
+            (one.mean, one.sd, one.se(), one.half_width()),
+            (7.0, None, 0.0, None)
+        );
+    }
+}

@@ -1,0 +1,94 @@
+//! Terminal tables: the paper's Table 1, the measures table and the findings, readable in a
+//! 100-column terminal.
+
+use comfy_table::{ContentArrangement, Table, presets::UTF8_FULL_CONDENSED};
+use entrobot_sim::SensorState;
+
+use crate::experiment::Reproduction;
+use crate::findings::Finding;
+use crate::measures::Measure;
+use crate::stats::Estimate;
+
+fn table(width: u16) -> Table {
+    let mut t = Table::new();
+    t.load_preset(UTF8_FULL_CONDENSED)
+        .set_content_arrangement(ContentArrangement::Dynamic)
+        .set_width(width);
+    t
+}
+
+/// Table 1: each policy's number, first move, `T` and its action for every state seen in the
+/// learning trial, by state name.
+pub fn policy_table(rep: &Reproduction) -> String {
+    let seen: Vec<SensorState> = SensorState::all()
+        .filter(|s| rep.learning.visited[s.index()])
+        .collect();
+    let mut t = table(100);
+    let mut header = vec!["policy".to_string(), "first".into(), "T".into()];
+    header.extend(seen.iter().map(|s| s.name()));
+    t.set_header(header);
+    for p in &rep.policies {
+        let r = &p.record;
+        let mut row = vec![
+            r.number.to_string(),
+            r.first_move.to_string(),
+            r.moves.to_string(),
+        ];
+        row.extend(seen.iter().map(|&s| r.policy.robot_label(s).to_string()));
+        t.add_row(row);
+    }
+    t.to_string()
+}
+
+/// `mean ± h` (or the mean alone when there is no interval).
+pub fn mean_pm(e: &Estimate, decimals: usize) -> String {
+    match e.half_width() {
+        Some(h) => format!("{:.*}±{:.*}", decimals, e.mean, decimals, h),
+        None => format!("{:.*}", decimals, e.mean),
+    }
+}
+
+/// The measures table: per policy, every entropy and the total reward as `mean ± h` over the
+/// runs, and the predicted `H(A)`.
+pub fn measures_table(rep: &Reproduction) -> String {
+    let mut t = table(100);
+    let order = [
+        Measure::HState,
+        Measure::HAction,
+        Measure::HR0,
+        Measure::HR1,
+        Measure::HR2,
+        Measure::TotalReward,
+    ];
+    let mut header = vec!["policy".to_string()];
+    header.extend(order.iter().map(|m| m.label().to_string()));
+    header.push("pred H(A)".into());
+    t.set_header(header);
+    for p in &rep.policies {
+        let mut row = vec![p.record.number.to_string()];
+        for m in order {
+            let d = if m == Measure::TotalReward { 1 } else { 2 };
+            row.push(mean_pm(&p.evaluation.estimate(m), d));
+        }
+        row.push(format!("{:.2}", p.prediction.h_action));
+        t.add_row(row);
+    }
+    t.to_string()
+}
+
+/// The findings, one line each with the numbers that decide it.
+pub fn findings_text(findings: &[Finding]) -> String {
+    let mut s = String::new();
+    for f in findings {
+        let verdict = match f.holds {
+            Some(true) => "holds",
+            Some(false) => "does not hold",
+            None => "does not apply",
+        };
+        s.push_str(&format!(
+            "{:<4} {verdict}: {}\n     {}\n",
+            f.id, f.claim, f.evidence
+        ));
+    }
+    s
+}

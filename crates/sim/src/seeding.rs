@@ -1,0 +1,94 @@
+//! Random streams: one generator per purpose, seeded from `(master seed, purpose, indices)`.
+//!
+//! The mixing function is SplitMix64's finaliser applied to the running hash of the master
+//! seed, a purpose tag and each index in turn. It is fixed: changing it changes every result
+//! and breaks the `value_stability` tests.
+
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rand_xoshiro::rand_core::SeedableRng;
+
+/// The generator of every random stream: Xoshiro256++ (portable, stable across versions).
+pub type Stream = Xoshiro256PlusPlus;
+
+/// What a stream is for. A learning trial and an evaluation run each have a `World` stream
+/// (motion noise) and an `Agent` stream (explore and RAND draws).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StreamKind {
+    /// Motion noise of the world.
+    World,
+    /// The agent's own draws: exploration and RAND actions.
+    Agent,
+}
+
+/// Which run a stream belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StreamPath {
+    /// The learning trial with this index (`reproduce` and `learn` use trial 0).
+    Learning {
+        /// Trial index.
+        trial: u64,
+    },
+    /// Evaluation run `run` of policy `policy` (its number in the history, from 1; 0 for a
+    /// policy given by the user) of trial `trial`.
+    Evaluation {
+        /// Trial index.
+        trial: u64,
+        /// Policy number.
+        policy: u64,
+        /// Run index, from 0.
+        run: u64,
+    },
+}
+
+#[inline]
+const fn splitmix64(mut z: u64) -> u64 {
+    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// The 64-bit seed of the stream `kind` of `path` under `master` seed.
+pub fn stream_seed(master: u64, kind: StreamKind, path: StreamPath) -> u64 {
+    let kind_tag = match kind {
+        StreamKind::World => 0x0057_4F52_4C44, // "WORLD"
+        StreamKind::Agent => 0x0041_4745_4E54, // "AGENT"
+    };
+    let (path_tag, indices): (u64, [u64; 3]) = match path {
+        StreamPath::Learning { trial } => (1, [trial, 0, 0]),
+        StreamPath::Evaluation { trial, policy, run } => (2, [trial, policy, run]),
+    };
+    let mut h = splitmix64(master);
+    for x in [kind_tag, path_tag, indices[0], indices[1], indices[2]] {
+        h = splitmix64(h ^ x);
+    }
+    h
+}
+
+/// A fresh generator for the stream `kind` of `path` under `master` seed.
+pub fn stream(master: u64, kind: StreamKind, path: StreamPath) -> Stream {
+    Stream::seed_from_u64(stream_seed(master, kind, path))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn streams_are_distinct() {
+        let mut seen = std::collections::HashSet::new();
+        for master in 0..3 {
+            for kind in [StreamKind::World, StreamKind::Agent] {
+                for trial in 0..5 {
+                    assert!(seen.insert(stream_seed(master, kind, StreamPath::Learning { trial })));
+                    for policy in 0..4 {
+                        for run in 0..4 {
+                            let p = StreamPath::Evaluation { trial, policy, run };
+                            assert!(seen.insert(stream_seed(master, kind, p)));
+                        }
+                    }
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,533 @@
+//! The robot world of SPEC §2–4: arena, pose, the four corner sensors, the five actions with
+//! their noise, and the reward rules.
+//!
+//! Geometry is exact: with both noise terms set to zero the world is deterministic, and a
+//! heading that starts on an axis stays exactly on an axis after 90° and 180° turns.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use rand::RngExt;
+use serde::{Deserialize, Serialize};
+
+use crate::env::{Environment, Step};
+use crate::robot::{Action, SensorState};
+use crate::seeding::Stream;
+use rand_xoshiro::rand_core::SeedableRng;
+
+/// Points of reward per cm travelled forward (one point per 10 cm, SPEC §4).
+pub const POINTS_PER_CM: f64 = 0.1;
+/// Reward of a path-clearing 90° turn (L or R).
+pub const QUARTER_TURN_REWARD: f64 = 2.0;
+/// Reward of a path-clearing about face (A).
+pub const ABOUT_FACE_REWARD: f64 = 1.0;
+
+/// Where a forward move stops (a SPEC §3 **Choice**).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ForwardStop {
+    /// The move ends when the **first** of the two front sensors is `edge_margin` past an edge
+    /// (the paper's reading: either front sensor on dark disallows further movement).
+    #[default]
+    First,
+    /// The move ends when **both** front sensors are `edge_margin` past an edge.
+    Both,
+}
+
+/// The parameters of the robot world. Lengths in cm, angles in radians.
+///
+/// Defaults are the paper's (SPEC §2–3). Validate with [`WorldParams::validate`] (which
+/// [`RobotWorld::new`] calls).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct WorldParams {
+    /// Width of the white area along x (cm).
+    pub arena_width: f64,
+    /// Height of the white area along y (cm).
+    pub arena_height: f64,
+    /// Side of the square robot (cm).
+    pub robot_width: f64,
+    /// Longest forward move before noise (cm).
+    pub max_forward: f64,
+    /// How far past an edge the stopping front sensor goes (cm).
+    pub edge_margin: f64,
+    /// Forward overshoot is drawn from `U[0, forward_noise_max)` (cm).
+    pub forward_noise_max: f64,
+    /// Turn error is drawn from `U[−turn_noise_max, turn_noise_max)` (radians).
+    pub turn_noise_max: f64,
+    /// Distance of each sensor from its corner, inwards along both body axes (cm); the paper
+    /// puts the sensors exactly at the corners (**Choice**).
+    pub sensor_inset: f64,
+    /// Which front sensor ends a forward move (**Choice**).
+    pub forward_stop: ForwardStop,
+    /// Start x of the robot's centre (cm); `None` is the centre of the arena.
+    pub start_x: Option<f64>,
+    /// Start y of the robot's centre (cm); `None` is the centre of the arena.
+    pub start_y: Option<f64>,
+    /// Start heading (radians, counter-clockwise from +x).
+    pub start_heading: f64,
+}
+
+impl Default for WorldParams {
+    fn default() -> Self {
+        WorldParams {
+            arena_width: 100.0,
+            arena_height: 126.3,
+            robot_width: 12.0,
+            max_forward: 100.0,
+            edge_margin: 0.1,
+            forward_noise_max: 1.5,
+            turn_noise_max: 0.06,
+            sensor_inset: 0.0,
+            forward_stop: ForwardStop::First,
+            start_x: None,
+            start_y: None,
+            start_heading: 0.0,
+        }
+    }
+}
+
+/// An out-of-range parameter: which key, its value, and why it is refused.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key} = {value}: {reason}")]
+pub struct ParamError {
+    /// The parameter's key as written in the configuration (for example `world.robot_width`).
+    pub key: String,
+    /// The refused value, as text.
+    pub value: String,
+    /// Why it is refused.
+    pub reason: String,
+}
+
+impl ParamError {
+    /// A new error for `key` with `value` and `reason`.
+    pub fn new(key: &str, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
+        ParamError {
+            key: key.to_string(),
+            value: value.to_string(),
+            reason: reason.into(),
+        }
+    }
+}
+
+fn finite(key: &str, v: f64) -> Result<f64, ParamError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ParamError::new(key, v, "must be a finite number"))
+    }
+}
+
+fn positive(key: &str, v: f64) -> Result<f64, ParamError> {
+    if finite(key, v)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::new(key, v, "must be greater than 0"))
+    }
+}
+
+fn non_negative(key: &str, v: f64) -> Result<f64, ParamError> {
+    if finite(key, v)? >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ParamError::new(key, v, "must not be negative"))
+    }
+}
+
+impl WorldParams {
+    /// The start pose: `(start_x, start_y, start_heading)`, the centre of the arena by default.
+    pub fn start_pose(&self) -> Pose {
+        Pose {
+            x: self.start_x.unwrap_or(self.arena_width / 2.0),
+            y: self.start_y.unwrap_or(self.arena_height / 2.0),
+            heading: wrap_angle(self.start_heading),
+        }
+    }
+
+    /// Checks every parameter; the error names the first key that is out of range
+    /// (keys are prefixed `world.`).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let w = positive("world.arena_width", self.arena_width)?;
+        let h = positive("world.arena_height", self.arena_height)?;
+        let r = positive("world.robot_width", self.robot_width)?;
+        if r >= w.min(h) {
+            return Err(ParamError::new(
+                "world.robot_width",
+                r,
+                format!("the robot must be smaller than the arena ({w} × {h} cm)"),
+            ));
+        }
+        positive("world.max_forward", self.max_forward)?;
+        non_negative("world.edge_margin", self.edge_margin)?;
+        non_negative("world.forward_noise_max", self.forward_noise_max)?;
+        let t = non_negative("world.turn_noise_max", self.turn_noise_max)?;
+        if t > FRAC_PI_2 {
+            return Err(ParamError::new(
+                "world.turn_noise_max",
+                t,
+                "must be at most π/2 rad (a turn error larger than a quarter turn is not a turn)",
+            ));
+        }
+        let inset = non_negative("world.sensor_inset", self.sensor_inset)?;
+        if inset >= r / 2.0 {
+            return Err(ParamError::new(
+                "world.sensor_inset",
+                inset,
+                format!("must be less than half the robot width ({} cm)", r / 2.0),
+            ));
+        }
+        if let Some(x) = self.start_x
+            && !(finite("world.start_x", x)? >= 0.0 && x <= w)
+        {
+            return Err(ParamError::new(
+                "world.start_x",
+                x,
+                format!("the start must lie inside the arena, 0 to {w} cm"),
+            ));
+        }
+        if let Some(y) = self.start_y
+            && !(finite("world.start_y", y)? >= 0.0 && y <= h)
+        {
+            return Err(ParamError::new(
+                "world.start_y",
+                y,
+                format!("the start must lie inside the arena, 0 to {h} cm"),
+            ));
+        }
+        finite("world.start_heading", self.start_heading)?;
+        Ok(())
+    }
+}
+
+/// The robot's pose: centre `(x, y)` in cm and heading in radians (counter-clockwise from
+/// +x), wrapped to `[0, 2π)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Pose {
+    /// Centre x (cm).
+    pub x: f64,
+    /// Centre y (cm).
+    pub y: f64,
+    /// Heading (radians, in `[0, 2π)`).
+    pub heading: f64,
+}
+
+/// `a` wrapped to `[0, 2π)`.
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = a.rem_euclid(TAU);
+    // rem_euclid can round up to exactly 2π for tiny negative inputs.
+    if w >= TAU { 0.0 } else { w }
+}
+
+/// Noise angles up to this size use the exact short series for sine and cosine.
+const SERIES_MAX: f64 = 0.1;
+
+/// `(sin e, cos e)` for `|e| ≤ SERIES_MAX`: Taylor series to e⁹ and e¹⁰, whose truncation
+/// error (below 3·10⁻¹⁸ and 3·10⁻¹⁷ relative) is under half an ulp.
+#[inline(always)]
+fn small_sin_cos(e: f64) -> (f64, f64) {
+    let e2 = e * e;
+    let sin = e * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0 * (1.0 - e2 / 72.0))));
+    let cos = 1.0
+        - e2 / 2.0 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0 * (1.0 - e2 / 56.0 * (1.0 - e2 / 90.0))));
+    (sin, cos)
+}
+
+/// The robot in its arena: the [`Environment`] of SPEC §2–4.
+///
+/// The heading is kept as its cosine and sine, rotated by each turn, so a step needs no
+/// trigonometric call of the whole heading. The sensor state is computed once per step.
+#[derive(Debug, Clone)]
+pub struct RobotWorld {
+    params: WorldParams,
+    // Bounds of the white area, and of the area a front sensor may reach (margin added).
+    width: f64,
+    height: f64,
+    reach_x_max: f64,
+    reach_y_max: f64,
+    reach_min: f64,
+    // Sensor offset from the centre along each body axis (cm).
+    offset: f64,
+    max_forward: f64,
+    forward_noise: f64,
+    turn_noise: f64,
+    use_series: bool,
+    both_stop: bool,
+    start: Pose,
+    // Current pose: centre, heading angle (wrapped), and its cosine and sine.
+    x: f64,
+    y: f64,
+    heading: f64,
+    cos: f64,
+    sin: f64,
+    state: SensorState,
+    rng: Stream,
+}
+
+impl RobotWorld {
+    /// A world with `params` (validated), at its start pose, with its stream seeded by 0
+    /// until [`Environment::reset`] reseeds it.
+    pub fn new(params: &WorldParams) -> Result<RobotWorld, ParamError> {
+        params.validate()?;
+        let start = params.start_pose();
+        let m = params.edge_margin;
+        let mut world = RobotWorld {
+            params: params.clone(),
+            width: params.arena_width,
+            height: params.arena_height,
+            reach_x_max: params.arena_width + m,
+            reach_y_max: params.arena_height + m,
+            reach_min: -m,
+            offset: params.robot_width / 2.0 - params.sensor_inset,
+            max_forward: params.max_forward,
+            forward_noise: params.forward_noise_max,
+            turn_noise: params.turn_noise_max,
+            use_series: params.turn_noise_max <= SERIES_MAX,
+            both_stop: params.forward_stop == ForwardStop::Both,
+            start,
+            x: 0.0,
+            y: 0.0,
+            heading: 0.0,
+            cos: 1.0,
+            sin: 0.0,
+            state: SensorState::default(),
+            rng: Stream::seed_from_u64(0),
+        };
+        world.set_pose(start);
+        Ok(world)
+    }
+
+    /// The parameters of this world.
+    pub fn params(&self) -> &WorldParams {
+        &self.params
+    }
+
+    /// The current pose.
+    #[inline]
+    pub fn pose(&self) -> Pose {
+        Pose {
+            x: self.x,
+            y: self.y,
+            heading: self.heading,
+        }
+    }
+
+    /// The current sensor state.
+    #[inline]
+    pub fn sensor_state(&self) -> SensorState {
+        self.state
+    }
+
+    /// Puts the robot at `pose` (heading taken modulo 2π); the random stream is untouched.
+    /// Headings that are multiples of π/2 get exact cosine and sine.
+    pub fn set_pose(&mut self, pose: Pose) {
+        self.x = pose.x;
+        self.y = pose.y;
+        self.heading = wrap_angle(pose.heading);
+        let quarter = self.heading / FRAC_PI_2;
+        (self.sin, self.cos) = if quarter == quarter.round() {
+            match quarter as i64 % 4 {
+                0 => (0.0, 1.0),
+                1 => (1.0, 0.0),
+                2 => (0.0, -1.0),
+                _ => (-1.0, 0.0),
+            }
+        } else {
+            self.heading.sin_cos()
+        };
+        self.state = self.read_sensors();
+    }
+
+    /// World positions of the sensors FL, FR, RL, RR (cm).
+    pub fn sensor_positions(&self) -> [(f64, f64); 4] {
+        let (p, q) = self.corner_terms();
+        [
+            (self.x + p, self.y + q),
+            (self.x + q, self.y - p),
+            (self.x - q, self.y + p),
+            (self.x - p, self.y - q),
+        ]
+    }
+
+    // With a the sensor offset, FL = c + (a cos − a sin, a sin + a cos) = c + (p, q), and the
+    // other three are the same two terms with signs and axes exchanged.
+    #[inline(always)]
+    fn corner_terms(&self) -> (f64, f64) {
+        let a = self.offset;
+        (a * (self.cos - self.sin), a * (self.cos + self.sin))
+    }
+
+    #[inline(always)]
+    fn dark(&self, px: f64, py: f64) -> bool {
+        // Strictly outside the closed white rectangle.
+        px < 0.0 || px > self.width || py < 0.0 || py > self.height
+    }
+
+    #[inline(always)]
+    fn read_sensors(&self) -> SensorState {
+        let [fl, fr, rl, rr] = self.sensor_positions();
+        let bits = self.dark(fl.0, fl.1) as u8
+            | (self.dark(fr.0, fr.1) as u8) << 1
+            | (self.dark(rl.0, rl.1) as u8) << 2
+            | (self.dark(rr.0, rr.1) as u8) << 3;
+        SensorState::from_bits(bits)
+    }
+
+    /// Distance along the heading after which the point `(px, py)` leaves the reachable
+    /// rectangle (the white area grown by `edge_margin`).
+    #[inline(always)]
+    fn exit_distance(&self, px: f64, py: f64) -> f64 {
+        let (c, s) = (self.cos, self.sin);
+        let tx = if c > 0.0 {
+            (self.reach_x_max - px) / c
+        } else if c < 0.0 {
+            (self.reach_min - px) / c
+        } else {
+            f64::INFINITY
+        };
+        let ty = if s > 0.0 {
+            (self.reach_y_max - py) / s
+        } else if s < 0.0 {
+            (self.reach_min - py) / s
+        } else {
+            f64::INFINITY
+        };
+        tx.min(ty)
+    }
+
+    /// The distance a forward move from the current pose would travel before noise (cm), or
+    /// `None` when a front sensor is dark and the move is blocked.
+    pub fn forward_distance(&self) -> Option<f64> {
+        if self.state.front_active() {
+            return None;
+        }
+        let (p, q) = self.corner_terms();
+        let d_fl = self.exit_distance(self.x + p, self.y + q);
+        let d_fr = self.exit_distance(self.x + q, self.y - p);
+        let d_edge = if self.both_stop {
+            d_fl.max(d_fr)
+        } else {
+            d_fl.min(d_fr)
+        };
+        Some(self.max_forward.min(d_edge))
+    }
+
+    /// Takes `action`; returns the next state and the reward (SPEC §3–4).
+    #[inline]
+    pub fn step_action(&mut self, action: Action) -> Step<Pose> {
+        let before = self.state;
+        let reward = match action {
+            Action::F => match self.forward_distance() {
+                None => 0.0,
+                Some(d) => {
+                    let d = d + self.forward_noise * self.rng.random::<f64>();
+                    self.x += d * self.cos;
+                    self.y += d * self.sin;
+                    self.state = self.read_sensors();
+                    d * POINTS_PER_CM
+                }
+            },
+            Action::L | Action::R | Action::A => {
+                let e = self.turn_noise * (2.0 * self.rng.random::<f64>() - 1.0);
+                let (sin_e, cos_e) = if self.use_series {
+                    small_sin_cos(e)
+                } else {
+                    e.sin_cos()
+                };
+                // (cos, sin) of the turn angle ±π/2 + e or π + e, from those of e.
+                let (ct, st, base, paid) = match action {
+                    Action::L => (-sin_e, cos_e, FRAC_PI_2, QUARTER_TURN_REWARD),
+                    Action::R => (sin_e, -cos_e, -FRAC_PI_2, QUARTER_TURN_REWARD),
+                    _ => (-cos_e, -sin_e, PI, ABOUT_FACE_REWARD),
+                };
+                let c = self.cos * ct - self.sin * st;
+                let s = self.sin * ct + self.cos * st;
+                // One Newton step back to unit length keeps rounding from drifting over
+                // long trials.
+                let k = 1.5 - 0.5 * (c * c + s * s);
+                self.cos = c * k;
+                self.sin = s * k;
+                let mut h = self.heading + base + e;
+                if h >= TAU {
+                    h -= TAU;
+                } else if h < 0.0 {
+                    h += TAU;
+                }
+                self.heading = h;
+                self.state = self.read_sensors();
+                if before.front_active() && !self.state.front_active() {
+                    paid
+                } else {
+                    0.0
+                }
+            }
+            Action::N => 0.0,
+        };
+        Step {
+            state: self.state.index(),
+            reward,
+            info: self.pose(),
+        }
+    }
+}
+
+impl Environment for RobotWorld {
+    type Info = Pose;
+
+    #[inline]
+    fn n_states(&self) -> usize {
+        SensorState::COUNT
+    }
+
+    #[inline]
+    fn n_actions(&self) -> usize {
+        Action::COUNT
+    }
+
+    fn reset(&mut self, seed: u64) -> usize {
+        self.rng = Stream::seed_from_u64(seed);
+        self.set_pose(self.start);
+        self.state.index()
+    }
+
+    #[inline]
+    fn state(&self) -> usize {
+        self.state.index()
+    }
+
+    #[inline]
+    fn info(&self) -> Pose {
+        self.pose()
+    }
+
+    #[inline]
+    fn step(&mut self, action: usize) -> Step<Pose> {
+        let action = Action::from_index(action).expect("action index out of range 0..5");
+        self.step_action(action)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_matches_libm() {
+        for i in -1000..=1000 {
+            let e = i as f64 * SERIES_MAX / 1000.0;
+            let (s, c) = small_sin_cos(e);
+            let (s0, c0) = e.sin_cos();
+            assert!(
+                (s - s0).abs() <= 2.0 * f64::EPSILON * s0.abs().max(1e-300),
+                "{e}"
+            );
+            assert!((c - c0).abs() <= 2.0 * f64::EPSILON, "{e}");
+        }
+    }
+
+    #[test]
+    fn wrap_angle_range() {
+        for a in [-1e-18, -TAU, 0.0, TAU, 3.0 * TAU + 0.5, -0.5] {
+            let w = wrap_angle(a);
+            assert!((0.0..TAU).contains(&w), "{a} -> {w}");
+        }
+    }
+}
