@@ -1,1 +1,394 @@
-fn main() {}
+//! `entrobot`: a thin command-line shell over the entrobot library crates.
+//!
+//! Every error is printed as one line on stderr and exits with code 2; nothing is written
+//! when the input is bad.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::{Args, Parser, Subcommand};
+use entrobot_lab::config::ExperimentConfig;
+use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
+use entrobot_lab::measures::Measure;
+use entrobot_lab::output::{Invocation, write_reproduction};
+use entrobot_lab::tables;
+use entrobot_sim::{Policy, SensorState};
+use serde_json::{Map, Value, json};
+
+/// entrobot: does learning imply a decrease in the entropy of behaviour?
+///
+/// A simulated robot learns to move in an arena by Monte Carlo control; the Shannon entropy of
+/// its states, actions and rewards is measured for every policy it learns.
+#[derive(Parser, Debug)]
+#[command(name = "entrobot", version, about, long_about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run the paper's experiment: one learning trial, every policy evaluated, the findings.
+    Reproduce(ReproduceArgs),
+    /// Run one learning trial and print its policy history (the paper's Table 1).
+    Learn(LearnArgs),
+    /// Evaluate one given policy by frozen runs.
+    Evaluate(EvaluateArgs),
+    /// Print the configuration (defaults, or the file given) as commented TOML.
+    Config(ConfigArgs),
+    /// Measure simulated moves per second on one thread.
+    Bench(BenchArgs),
+}
+
+#[derive(Args, Debug)]
+struct ConfigFile {
+    /// A TOML configuration file (see `entrobot config`); flags override it.
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+}
+
+#[derive(Args, Debug)]
+struct ReproduceArgs {
+    #[command(flatten)]
+    config: ConfigFile,
+    /// Master seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Frozen evaluation runs per policy (1 is the paper's protocol).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    runs: Option<u64>,
+    /// Output directory.
+    #[arg(long, value_name = "DIR", default_value = "results")]
+    out: PathBuf,
+}
+
+#[derive(Args, Debug)]
+struct LearnArgs {
+    #[command(flatten)]
+    config: ConfigFile,
+    /// Master seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Moves in the learning trial.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    moves: Option<u64>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+struct EvaluateArgs {
+    #[command(flatten)]
+    config: ConfigFile,
+    /// The policy: comma-separated STATE=ACTION pairs (STATE 0-15 or a name such as FR+RR,
+    /// ACTION one of F L R A N); unlisted states are RAND; `rand` is all-RAND.
+    /// Example: 0=F,1=R,2=L,3=A,FR+RR=L
+    #[arg(long, value_name = "SPEC")]
+    policy: String,
+    /// Frozen runs.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    runs: Option<u64>,
+    /// Moves per run.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    moves: Option<u64>,
+    /// Master seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+struct ConfigArgs {
+    #[command(flatten)]
+    config: ConfigFile,
+}
+
+#[derive(Args, Debug)]
+struct BenchArgs {
+    #[command(flatten)]
+    config: ConfigFile,
+    /// Moves per measurement.
+    #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    moves: u64,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Reads the configuration (file or defaults), applies `overrides`, validates.
+fn load(
+    file: &ConfigFile,
+    overrides: impl FnOnce(&mut ExperimentConfig),
+) -> Result<ExperimentConfig> {
+    let (mut config, origin) = match &file.config {
+        Some(path) => {
+            let text = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read configuration {}", path.display()))?;
+            let origin = path.display().to_string();
+            (ExperimentConfig::from_toml_str(&text, &origin)?, origin)
+        }
+        None => (ExperimentConfig::default(), "configuration".to_string()),
+    };
+    overrides(&mut config);
+    config.validate(&origin)?;
+    Ok(config)
+}
+
+fn main() -> ExitCode {
+    let started = Instant::now();
+    let cli = Cli::parse();
+    let mut out = std::io::stdout().lock();
+    match run(cli, started, &mut out).and_then(|()| Ok(out.flush()?)) {
+        Ok(()) => ExitCode::SUCCESS,
+        // A closed pipe (`entrobot … | head`) is the reader's choice, not an error.
+        Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
+        Err(e) => {
+            // One line: the error and its causes.
+            eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn is_broken_pipe(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .is_some_and(|io| io.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
+fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
+    match cli.command {
+        Command::Reproduce(a) => cmd_reproduce(a, started, out),
+        Command::Learn(a) => cmd_learn(a, out),
+        Command::Evaluate(a) => cmd_evaluate(a, out),
+        Command::Config(a) => {
+            write!(out, "{}", load(&a.config, |_| {})?.to_commented_toml())?;
+            Ok(())
+        }
+        Command::Bench(a) => cmd_bench(a, out),
+    }
+}
+
+fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
+    let config = load(&a.config, |c| {
+        if let Some(s) = a.seed {
+            c.seed = s;
+        }
+        if let Some(r) = a.runs {
+            c.evaluation.runs = r;
+        }
+    })?;
+    check_out_dir(&a.out)?;
+    let rep = reproduce(&config, 0);
+    writeln!(
+        out,
+        "Learning trial (seed {}, {} moves): {} policies\n",
+        config.seed,
+        config.learning.moves,
+        rep.policies.len()
+    )?;
+    writeln!(
+        out,
+        "{}\n",
+        tables::policy_table(&rep.learning.history, &rep.learning.visited)
+    )?;
+    writeln!(
+        out,
+        "Measures over {} frozen runs of {} moves per policy\n(mean ± 95% half-width; entropies in bits, total reward in points)\n",
+        config.evaluation.runs, config.evaluation.moves
+    )?;
+    writeln!(out, "{}\n", tables::measures_table(&rep))?;
+    writeln!(out, "Findings (SPEC §9)\n")?;
+    write!(out, "{}", tables::findings_text(&rep.findings))?;
+    let invocation = Invocation {
+        command_line: std::env::args().collect(),
+        wall_time_s: started.elapsed().as_secs_f64(),
+    };
+    write_reproduction(&a.out, &rep, invocation)?;
+    writeln!(out, "\nResults written to {}/", a.out.display())?;
+    Ok(())
+}
+
+/// Refuses an output path that exists and is not a directory, before any work.
+fn check_out_dir(dir: &Path) -> Result<()> {
+    if dir.exists() && !dir.is_dir() {
+        anyhow::bail!("--out {}: exists and is not a directory", dir.display());
+    }
+    Ok(())
+}
+
+fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
+    let config = load(&a.config, |c| {
+        if let Some(s) = a.seed {
+            c.seed = s;
+        }
+        if let Some(m) = a.moves {
+            c.learning.moves = m;
+        }
+    })?;
+    let trial = learning_trial(&config, 0);
+    let history = &trial.history;
+    if a.json {
+        let policies: Vec<Value> = history
+            .records
+            .iter()
+            .map(|r| {
+                let actions: Map<String, Value> = SensorState::all()
+                    .map(|s| (s.name(), json!(r.policy.robot_label(s))))
+                    .collect();
+                json!({
+                    "number": r.number,
+                    "first_move": r.first_move,
+                    "moves": r.moves,
+                    "actions": actions,
+                })
+            })
+            .collect();
+        let visited: Vec<usize> = (0..trial.visited.len())
+            .filter(|&s| trial.visited[s])
+            .collect();
+        let doc = json!({
+            "seed": config.seed,
+            "moves": config.learning.moves,
+            "visited_states": visited,
+            "policies": policies,
+        });
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+    } else {
+        writeln!(
+            out,
+            "Learning trial (seed {}, {} moves): {} policies\n",
+            config.seed,
+            config.learning.moves,
+            history.records.len()
+        )?;
+        writeln!(out, "{}", tables::policy_table(history, &trial.visited))?;
+    }
+    Ok(())
+}
+
+fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
+    let policy =
+        Policy::parse_robot(&a.policy).with_context(|| format!("--policy {}", a.policy))?;
+    let config = load(&a.config, |c| {
+        if let Some(s) = a.seed {
+            c.seed = s;
+        }
+        if let Some(r) = a.runs {
+            c.evaluation.runs = r;
+        }
+        if let Some(m) = a.moves {
+            c.evaluation.moves = m;
+        }
+    })?;
+    // A user's policy is policy number 0 of trial 0 (SPEC §8 streams).
+    let eval = evaluate_policies(&config, 0, &[(0, &policy)])
+        .pop()
+        .expect("one policy in, one out");
+    let total: u64 = eval.state_counts.iter().sum();
+    if a.json {
+        let mut mean = Map::new();
+        let mut ci = Map::new();
+        for m in Measure::ALL {
+            let e = eval.estimate(m);
+            mean.insert(m.key().into(), json!(e.mean));
+            ci.insert(m.key().into(), json!(e.half_width()));
+        }
+        let freq: Map<String, Value> = SensorState::all()
+            .map(|s| {
+                (
+                    s.name(),
+                    json!(eval.state_counts[s.index()] as f64 / total as f64),
+                )
+            })
+            .collect();
+        let doc = json!({
+            "policy": policy.robot_spec(),
+            "runs": config.evaluation.runs,
+            "moves": config.evaluation.moves,
+            "seed": config.seed,
+            "mean": mean,
+            "ci95": ci,
+            "state_frequency": freq,
+        });
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+    } else {
+        writeln!(
+            out,
+            "Policy {} over {} frozen runs of {} moves (seed {}): mean ± 95% half-width\n",
+            policy.robot_spec(),
+            config.evaluation.runs,
+            config.evaluation.moves,
+            config.seed
+        )?;
+        for m in Measure::ALL {
+            let d = if m == Measure::TotalReward { 2 } else { 4 };
+            writeln!(
+                out,
+                "  {:<8} {}",
+                m.label(),
+                tables::mean_pm(&eval.estimate(m), d)
+            )?;
+        }
+        writeln!(out, "\nState frequencies:")?;
+        for s in SensorState::all().filter(|s| eval.state_counts[s.index()] > 0) {
+            writeln!(
+                out,
+                "  {:<12} {:.4}",
+                s.name(),
+                eval.state_counts[s.index()] as f64 / total as f64
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
+    let config = load(&a.config, |_| {})?;
+    let learned = learning_trial(&config, 0).history.last().policy.clone();
+    let random = Policy::random(SensorState::COUNT);
+    let rate = |policy: &Policy| {
+        // A short warm-up, then the measurement.
+        entrobot_lab::bench::evaluation_loop(&config, policy, a.moves / 20 + 1);
+        let t = Instant::now();
+        let (moves, _) = entrobot_lab::bench::evaluation_loop(&config, policy, a.moves);
+        moves as f64 / t.elapsed().as_secs_f64()
+    };
+    let random_rate = rate(&random);
+    let learned_rate = rate(&learned);
+    if a.json {
+        writeln!(
+            out,
+            "{}",
+            serde_json::to_string_pretty(&json!({
+                "random_moves_per_s": random_rate,
+                "learned_moves_per_s": learned_rate,
+            }))?
+        )?;
+    } else {
+        writeln!(
+            out,
+            "frozen-policy evaluation loop, one thread, {} moves each:",
+            a.moves
+        )?;
+        writeln!(
+            out,
+            "  random policy:  {:>8.1} M moves/s",
+            random_rate / 1e6
+        )?;
+        writeln!(
+            out,
+            "  learned policy: {:>8.1} M moves/s   ({})",
+            learned_rate / 1e6,
+            learned.robot_spec()
+        )?;
+    }
+    Ok(())
+}

@@ -32,21 +32,24 @@ pub fn learning_trial(config: &ExperimentConfig, trial: u64) -> LearningTrial<Po
     )
 }
 
-fn world(config: &ExperimentConfig) -> RobotWorld {
+/// The robot world of `config` (which must be valid).
+pub fn world(config: &ExperimentConfig) -> RobotWorld {
     RobotWorld::new(&config.world).expect("the configuration was validated")
 }
 
-/// Runs `policy` frozen once: evaluation run `run` of policy `number` of trial `trial`, with
-/// its own two streams. Calls `on_step` for every move.
+/// Runs `policy` frozen once in `world` (a world of `config`, reset here): evaluation run
+/// `run` of policy `number` of trial `trial`, with its own two streams. Calls `on_step` for
+/// every move.
+#[allow(clippy::too_many_arguments)]
 pub fn evaluation_run(
     config: &ExperimentConfig,
+    world: &mut RobotWorld,
     policy: &Policy,
     trial: u64,
     number: u64,
     run: u64,
     on_step: impl FnMut(RolloutStep<Pose>),
 ) {
-    let mut world = world(config);
     let path = StreamPath::Evaluation {
         trial,
         policy: number,
@@ -54,7 +57,7 @@ pub fn evaluation_run(
     };
     let mut agent = stream(config.seed, StreamKind::Agent, path);
     rollout(
-        &mut world,
+        world,
         policy,
         stream_seed(config.seed, StreamKind::World, path),
         &mut agent,
@@ -66,13 +69,14 @@ pub fn evaluation_run(
 /// Counts of one frozen run.
 pub fn evaluation_counts(
     config: &ExperimentConfig,
+    world: &mut RobotWorld,
     policy: &Policy,
     trial: u64,
     number: u64,
     run: u64,
 ) -> RunCounts {
     let mut counts = RunCounts::default();
-    evaluation_run(config, policy, trial, number, run, |s| {
+    evaluation_run(config, world, policy, trial, number, run, |s| {
         counts.push(s.state, s.action, s.reward)
     });
     counts
@@ -115,10 +119,13 @@ pub fn evaluate_policies(
     let runs = config.evaluation.runs;
     let counts: Vec<RunCounts> = (0..policies.len() as u64 * runs)
         .into_par_iter()
-        .map(|i| {
-            let (number, policy) = policies[(i / runs) as usize];
-            evaluation_counts(config, policy, trial, number, i % runs)
-        })
+        .map_init(
+            || world(config),
+            |w, i| {
+                let (number, policy) = policies[(i / runs) as usize];
+                evaluation_counts(config, w, policy, trial, number, i % runs)
+            },
+        )
         .collect();
     counts
         .chunks(runs as usize)
@@ -209,6 +216,7 @@ pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
             let mut trajectory = Vec::with_capacity(config.evaluation.moves as usize);
             evaluation_run(
                 config,
+                &mut world(config),
                 &record.policy,
                 trial,
                 record.number as u64,

@@ -2,7 +2,7 @@
 //! 100-column terminal.
 
 use comfy_table::{ContentArrangement, Table, presets::UTF8_FULL_CONDENSED};
-use entrobot_sim::SensorState;
+use entrobot_sim::{PolicyHistory, SensorState};
 
 use crate::experiment::Reproduction;
 use crate::findings::Finding;
@@ -18,17 +18,14 @@ fn table(width: u16) -> Table {
 }
 
 /// Table 1: each policy's number, first move, `T` and its action for every state seen in the
-/// learning trial, by state name.
-pub fn policy_table(rep: &Reproduction) -> String {
-    let seen: Vec<SensorState> = SensorState::all()
-        .filter(|s| rep.learning.visited[s.index()])
-        .collect();
+/// learning trial (`visited`), by state name.
+pub fn policy_table(history: &PolicyHistory, visited: &[bool]) -> String {
+    let seen: Vec<SensorState> = SensorState::all().filter(|s| visited[s.index()]).collect();
     let mut t = table(100);
     let mut header = vec!["policy".to_string(), "first".into(), "T".into()];
     header.extend(seen.iter().map(|s| s.name()));
     t.set_header(header);
-    for p in &rep.policies {
-        let r = &p.record;
+    for r in &history.records {
         let mut row = vec![
             r.number.to_string(),
             r.first_move.to_string(),
@@ -76,7 +73,8 @@ pub fn measures_table(rep: &Reproduction) -> String {
     t.to_string()
 }
 
-/// The findings, one line each with the numbers that decide it.
+/// The findings, each with its verdict, its claim and the numbers that decide it, wrapped
+/// to 100 columns.
 pub fn findings_text(findings: &[Finding]) -> String {
     let mut s = String::new();
     for f in findings {
@@ -85,10 +83,54 @@ pub fn findings_text(findings: &[Finding]) -> String {
             Some(false) => "does not hold",
             None => "does not apply",
         };
-        s.push_str(&format!(
-            "{:<4} {verdict}: {}\n     {}\n",
-            f.id, f.claim, f.evidence
+        s.push_str(&wrap(
+            &format!("{:<4} ", f.id),
+            &format!("{verdict}: {}", f.claim),
+            100,
+            5,
         ));
+        s.push_str(&wrap("     ", &f.evidence, 100, 5));
     }
     s
+}
+
+/// `prefix` then the words of `text`, broken at spaces into lines of at most `width`
+/// characters (a single longer word stays whole); continuation lines are indented by
+/// `indent` spaces; every line ends with a newline.
+fn wrap(prefix: &str, text: &str, width: usize, indent: usize) -> String {
+    let mut out = String::new();
+    let mut line = prefix.to_string();
+    let mut fresh = true;
+    for word in text.split_whitespace() {
+        let len = line.chars().count();
+        if !fresh && len + 1 + word.chars().count() > width {
+            out.push_str(&line);
+            out.push('\n');
+            line = " ".repeat(indent);
+            fresh = true;
+        }
+        if !fresh {
+            line.push(' ');
+        }
+        line.push_str(word);
+        fresh = false;
+    }
+    out.push_str(&line);
+    out.push('\n');
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    #[test]
+    fn wraps_at_spaces() {
+        let w = wrap("C1   ", "holds: some words that go on and on", 16, 5);
+        for l in w.lines() {
+            assert!(l.chars().count() <= 16, "{l:?}");
+        }
+        assert!(w.starts_with("C1   holds: some"));
+        assert_eq!(w.split_whitespace().count(), 9);
+    }
 }

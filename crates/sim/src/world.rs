@@ -217,17 +217,60 @@ pub fn wrap_angle(a: f64) -> f64 {
     if w >= TAU { 0.0 } else { w }
 }
 
+/// A turn: its nominal angle, its path-clearing reward, and the signs that give the cosine
+/// and sine of `base + e` from `(sin e, cos e)`.
+struct Turn {
+    base: f64,
+    reward: f64,
+    cos_from: [f64; 2],
+    sin_from: [f64; 2],
+}
+
+/// L, R and A, in action order.
+const TURNS: [Turn; 3] = [
+    // cos(π/2 + e) = −sin e, sin(π/2 + e) = cos e
+    Turn {
+        base: FRAC_PI_2,
+        reward: QUARTER_TURN_REWARD,
+        cos_from: [-1.0, 0.0],
+        sin_from: [0.0, 1.0],
+    },
+    // cos(−π/2 + e) = sin e, sin(−π/2 + e) = −cos e
+    Turn {
+        base: -FRAC_PI_2,
+        reward: QUARTER_TURN_REWARD,
+        cos_from: [1.0, 0.0],
+        sin_from: [0.0, -1.0],
+    },
+    // cos(π + e) = −cos e, sin(π + e) = −sin e
+    Turn {
+        base: PI,
+        reward: ABOUT_FACE_REWARD,
+        cos_from: [0.0, -1.0],
+        sin_from: [-1.0, 0.0],
+    },
+];
+
 /// Noise angles up to this size use the exact short series for sine and cosine.
 const SERIES_MAX: f64 = 0.1;
 
 /// `(sin e, cos e)` for `|e| ≤ SERIES_MAX`: Taylor series to e⁹ and e¹⁰, whose truncation
-/// error (below 3·10⁻¹⁸ and 3·10⁻¹⁷ relative) is under half an ulp.
+/// error (below 3·10⁻¹⁸ and 3·10⁻¹⁷ relative) is under half an ulp. Multiplications by
+/// constant coefficients only: no division, no libm call.
 #[inline(always)]
 fn small_sin_cos(e: f64) -> (f64, f64) {
+    const S3: f64 = -1.0 / 6.0;
+    const S5: f64 = 1.0 / 120.0;
+    const S7: f64 = -1.0 / 5040.0;
+    const S9: f64 = 1.0 / 362_880.0;
+    const C2: f64 = -1.0 / 2.0;
+    const C4: f64 = 1.0 / 24.0;
+    const C6: f64 = -1.0 / 720.0;
+    const C8: f64 = 1.0 / 40_320.0;
+    const C10: f64 = -1.0 / 3_628_800.0;
     let e2 = e * e;
-    let sin = e * (1.0 - e2 / 6.0 * (1.0 - e2 / 20.0 * (1.0 - e2 / 42.0 * (1.0 - e2 / 72.0))));
-    let cos = 1.0
-        - e2 / 2.0 * (1.0 - e2 / 12.0 * (1.0 - e2 / 30.0 * (1.0 - e2 / 56.0 * (1.0 - e2 / 90.0))));
+    let sin = e + e * e2 * (S3 + e2 * (S5 + e2 * (S7 + e2 * S9)));
+    let cos = 1.0 + e2 * (C2 + e2 * (C4 + e2 * (C6 + e2 * (C8 + e2 * C10))));
     (sin, cos)
 }
 
@@ -357,8 +400,9 @@ impl RobotWorld {
 
     #[inline(always)]
     fn dark(&self, px: f64, py: f64) -> bool {
-        // Strictly outside the closed white rectangle.
-        px < 0.0 || px > self.width || py < 0.0 || py > self.height
+        // Strictly outside the closed white rectangle; `|` rather than `||` keeps it
+        // branch-free.
+        (px < 0.0) | (px > self.width) | (py < 0.0) | (py > self.height)
     }
 
     #[inline(always)]
@@ -395,23 +439,41 @@ impl RobotWorld {
 
     /// The distance a forward move from the current pose would travel before noise (cm), or
     /// `None` when a front sensor is dark and the move is blocked.
+    #[inline(always)]
     pub fn forward_distance(&self) -> Option<f64> {
         if self.state.front_active() {
             return None;
         }
         let (p, q) = self.corner_terms();
-        let d_fl = self.exit_distance(self.x + p, self.y + q);
-        let d_fr = self.exit_distance(self.x + q, self.y - p);
+        let (fl_x, fl_y, fr_x, fr_y) = (self.x + p, self.y + q, self.x + q, self.y - p);
         let d_edge = if self.both_stop {
-            d_fl.max(d_fr)
+            self.exit_distance(fl_x, fl_y)
+                .max(self.exit_distance(fr_x, fr_y))
         } else {
-            d_fl.min(d_fr)
+            // The first sensor out along an axis is the one furthest along it: one division
+            // per axis instead of one per sensor and axis.
+            let (c, s) = (self.cos, self.sin);
+            let tx = if c > 0.0 {
+                (self.reach_x_max - fl_x.max(fr_x)) / c
+            } else if c < 0.0 {
+                (self.reach_min - fl_x.min(fr_x)) / c
+            } else {
+                f64::INFINITY
+            };
+            let ty = if s > 0.0 {
+                (self.reach_y_max - fl_y.max(fr_y)) / s
+            } else if s < 0.0 {
+                (self.reach_min - fl_y.min(fr_y)) / s
+            } else {
+                f64::INFINITY
+            };
+            tx.min(ty)
         };
         Some(self.max_forward.min(d_edge))
     }
 
     /// Takes `action`; returns the next state and the reward (SPEC §3–4).
-    #[inline]
+    #[inline(always)]
     pub fn step_action(&mut self, action: Action) -> Step<Pose> {
         let before = self.state;
         let reward = match action {
@@ -432,12 +494,11 @@ impl RobotWorld {
                 } else {
                     e.sin_cos()
                 };
-                // (cos, sin) of the turn angle ±π/2 + e or π + e, from those of e.
-                let (ct, st, base, paid) = match action {
-                    Action::L => (-sin_e, cos_e, FRAC_PI_2, QUARTER_TURN_REWARD),
-                    Action::R => (sin_e, -cos_e, -FRAC_PI_2, QUARTER_TURN_REWARD),
-                    _ => (-cos_e, -sin_e, PI, ABOUT_FACE_REWARD),
-                };
+                // (cos, sin) of the turn angle ±π/2 + e or π + e from those of e, by a table of
+                // signs rather than a branch per action.
+                let t = &TURNS[action as usize - 1];
+                let ct = t.cos_from[0] * sin_e + t.cos_from[1] * cos_e;
+                let st = t.sin_from[0] * sin_e + t.sin_from[1] * cos_e;
                 let c = self.cos * ct - self.sin * st;
                 let s = self.sin * ct + self.cos * st;
                 // One Newton step back to unit length keeps rounding from drifting over
@@ -445,16 +506,12 @@ impl RobotWorld {
                 let k = 1.5 - 0.5 * (c * c + s * s);
                 self.cos = c * k;
                 self.sin = s * k;
-                let mut h = self.heading + base + e;
-                if h >= TAU {
-                    h -= TAU;
-                } else if h < 0.0 {
-                    h += TAU;
-                }
+                let h = self.heading + t.base + e;
+                let h = h - TAU * ((h >= TAU) as u8 as f64) + TAU * ((h < 0.0) as u8 as f64);
                 self.heading = h;
                 self.state = self.read_sensors();
                 if before.front_active() && !self.state.front_active() {
-                    paid
+                    t.reward
                 } else {
                     0.0
                 }
@@ -498,7 +555,7 @@ impl Environment for RobotWorld {
         self.pose()
     }
 
-    #[inline]
+    #[inline(always)]
     fn step(&mut self, action: usize) -> Step<Pose> {
         let action = Action::from_index(action).expect("action index out of range 0..5");
         self.step_action(action)

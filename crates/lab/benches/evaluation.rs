@@ -1,0 +1,35 @@
+//! Criterion benchmarks of the frozen-policy evaluation loop (the loop `entrobot bench`
+//! times) and of a whole default reproduction.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use entrobot_lab::ExperimentConfig;
+use entrobot_lab::bench::evaluation_loop;
+use entrobot_lab::experiment::{learning_trial, reproduce};
+use entrobot_sim::Policy;
+
+fn evaluation(c: &mut Criterion) {
+    let config = ExperimentConfig::default();
+    let learned = learning_trial(&config, 0).history.last().policy.clone();
+    let moves = 1_000_000;
+    let mut g = c.benchmark_group("evaluation_loop");
+    g.throughput(Throughput::Elements(moves));
+    g.bench_function("random_policy", |b| {
+        b.iter(|| evaluation_loop(&config, &Policy::random(16), moves))
+    });
+    g.bench_function("learned_policy", |b| {
+        b.iter(|| evaluation_loop(&config, &learned, moves))
+    });
+    g.finish();
+}
+
+fn whole_reproduction(c: &mut Criterion) {
+    let config = ExperimentConfig::default();
+    c.bench_function("reproduce_default", |b| b.iter(|| reproduce(&config, 0)));
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(20);
+    targets = evaluation, whole_reproduction
+}
+criterion_main!(benches);
