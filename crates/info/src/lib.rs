@@ -1,12 +1,98 @@
 //! # entrobot-info
 //!
-//! Information theory for discrete time series: entropy estimators over counts, and (to come)
-//! block entropy, entropy rate, mutual and transfer information.
+//! Information theory for discrete time series: entropy estimators over counts, block
+//! entropies, entropy rate, active information storage, excess entropy, mutual, conditional and
+//! transfer information, their local values and permutation significance, bootstrap confidence
+//! intervals, and a streaming block-count accumulator.
 //!
-//! This crate knows nothing of robots, simulations or files: it takes symbols and counts.
-//! All values are in **bits** unless a function says otherwise.
+//! **What it is for:** measuring series of small-integer *symbols* (states, actions, …) — one
+//! series or an ensemble of independent runs of the same process. **What it is not for:** it
+//! knows nothing of robots, simulations, files or plotting; it does no discretisation of
+//! continuous data and no continuous-variable (kernel, KSG) estimators. Labels are mapped to
+//! symbols with [`SymbolMap`].
+//!
+//! ## Conventions (PyInform 0.2 / JIDT, see `shared/vectors/README.md`)
+//!
+//! - **Units:** every value is in **bits** (log base 2), except [`plugin_entropy_base`].
+//! - **Windows overlap:** `H(L)` counts the `n − L + 1` windows of length `L`.
+//! - **Entropy rate** with history `k` is `H(x_t | x^(k)_{t−1})` over the `n − k` windows of
+//!   length `k + 1` ([`entropy_rate`]); `H(L) − H(L − 1)`, each over its own windows, is the
+//!   different [`block_entropy_rate`].
+//! - **Active information** with history `k`: `I(x^(k)_{t−1}; x_t)` over those `n − k` windows,
+//!   marginals from the same windows ([`active_information`]).
+//! - **Excess entropy** with history `k`: `I(past k; future k)` over the `n − 2k + 1` windows of
+//!   length `2k` ([`excess_entropy`]; JIDT calls it predictive information and reports it in log
+//!   base `b`).
+//! - **Transfer entropy** `a → b` with target history `k`: `I(a_{t−1}; b_t | b^(k)_{t−1})` over
+//!   the `n − k` windows ([`transfer_entropy`]); conditions are taken at `t − 1`.
+//! - **Ensembles:** counts pool over runs; windows never cross from one run into the next
+//!   (PyInform's 2-D convention, JIDT's pooled columns). Concatenating runs is *not* the same.
+//! - **Alphabet:** inferred as `b = max(2, max + 1)` (PyInform) unless declared with
+//!   [`Ensemble::with_alphabet`]. Plug-in values do not depend on `b`. Miller–Madow uses the
+//!   number of observed values `K_obs`; NSB uses `K` = the alphabet.
+//! - **Zero:** the entropy of a constant series is exactly `0.0`, never `−0.0`; information
+//!   measures within `1e-13` bits of zero are reported as exactly `0.0`.
+//!
+//! ## Estimators
+//!
+//! Plug-in, Miller–Madow, jackknife, Chao–Shen, Grassberger (2003 and 1988 variants), Zhang,
+//! James–Stein shrinkage and NSB, over counts ([`entropy`](mod@entropy) module, [`Estimator`]), with seeded percentile
+//! bootstrap intervals ([`bootstrap_ci`]). The measures on series are plug-in; combine a
+//! [`JointCounts`] with an [`Estimator`] for bias-corrected joint entropies.
+//!
+//! ## Example
+//!
+//! ```
+//! use entrobot_info as info;
+//! let states: Vec<u8> = (0..200).map(|t| (t * 7 % 16) as u8).collect();
+//! let actions: Vec<u8> = states.iter().map(|s| s % 5).collect();
+//! let h_a_given_s = info::conditional_entropy(&states.iter().map(|s| s % 5).collect::<Vec<u8>>(), &states)?;
+//! assert_eq!(h_a_given_s, 0.0);
+//! let i_sa = info::mutual_information(&states, &actions)?;
+//! let blocks = info::block_entropies(&states, 4)?; // H(1..=4)
+//! let h1 = info::entropy_rate(&states, 1)?;
+//! let e1 = info::excess_entropy(&states, 1)?;
+//! assert!(i_sa > 0.0 && blocks.len() == 4 && h1 >= 0.0 && e1 >= 0.0);
+//! # Ok::<(), info::InfoError>(())
+//! ```
 #![deny(missing_docs)]
 
+pub mod counts;
 pub mod entropy;
+pub mod error;
+pub mod local;
+pub mod measures;
+mod special;
+pub mod streaming;
+pub mod symbol;
 
-pub use entropy::plugin_entropy;
+pub use counts::{DENSE_LIMIT, JointCounts};
+pub use entropy::{
+    ConfidenceInterval, Estimator, bootstrap_ci, chao_shen_entropy, grassberger_entropy,
+    grassberger1988_entropy, jackknife_entropy, miller_madow_entropy, nsb_entropy,
+    nsb_entropy_with_alphabet, plugin_entropy, plugin_entropy_base, shrinkage_entropy,
+    zhang_entropy,
+};
+pub use error::{InfoError, Result};
+pub use local::{
+    Significance, active_information_significance, local_active_information,
+    local_mutual_information, local_transfer_entropy, mutual_information_significance,
+    transfer_entropy_significance,
+};
+pub use measures::{
+    active_information, block_counts, block_entropies, block_entropy, block_entropy_rate,
+    conditional_entropy, conditional_mutual_information, conditional_transfer_entropy,
+    entropy_rate, entropy_with, excess_entropy, histogram, joint_entropy, mutual_information,
+    predictive_information, transfer_entropy, transfer_entropy_with_source_history,
+};
+pub use streaming::BlockAccumulator;
+pub use symbol::{Ensemble, Runs, Symbol, SymbolMap, infer_alphabet};
+
+/// Plug-in entropy `H(X)` of the symbols of a series or ensemble, in bits (see
+/// [`measures::entropy`]).
+///
+/// # Errors
+/// [`InfoError::EmptySeries`] if there is no symbol.
+pub fn series_entropy<R: Runs + ?Sized>(x: &R) -> Result<f64> {
+    measures::entropy(x)
+}

@@ -1,0 +1,63 @@
+//! Typed errors of the crate. Public functions return [`Result`] instead of panicking on bad
+//! input.
+
+use thiserror::Error;
+
+/// Everything that can go wrong when computing an information measure.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[non_exhaustive]
+pub enum InfoError {
+    /// The series (or every run of the ensemble) is empty, or the ensemble has no run.
+    #[error("empty series: no symbol to count")]
+    EmptySeries,
+    /// No window of the requested length fits in any run (e.g. history longer than the series).
+    #[error(
+        "window of length {window} does not fit in any run (longest run has {longest} symbols)"
+    )]
+    WindowTooLong {
+        /// Length of the window the measure needs (for example `k + 1` for an entropy rate).
+        window: usize,
+        /// Length of the longest run.
+        longest: usize,
+    },
+    /// A history length, block length or other size parameter is invalid (e.g. zero).
+    #[error("invalid parameter {name} = {value}: {reason}")]
+    InvalidParameter {
+        /// Name of the parameter.
+        name: &'static str,
+        /// Value given.
+        value: u64,
+        /// Why it is invalid.
+        reason: &'static str,
+    },
+    /// A symbol is not smaller than the alphabet size.
+    #[error("symbol {symbol} outside alphabet of size {alphabet}")]
+    SymbolOutOfRange {
+        /// The offending symbol.
+        symbol: u64,
+        /// The alphabet size.
+        alphabet: u64,
+    },
+    /// Two series (or ensembles) that must be aligned differ in length or number of runs.
+    #[error("mismatched lengths: {left} vs {right}")]
+    MismatchedLengths {
+        /// Length (or number of runs) of the first input.
+        left: usize,
+        /// Length (or number of runs) of the second input.
+        right: usize,
+    },
+    /// The joint state space (alphabet to the power of the window length, times the other
+    /// variables' spaces) does not fit in 64-bit codes.
+    #[error("state space too large: more than 2^64 joint states")]
+    StateSpaceTooLarge,
+    /// A label was not found in a [`crate::SymbolMap`], or a symbol has no label.
+    #[error("unknown label or symbol: {0}")]
+    Unknown(String),
+    /// Two accumulators or histograms with different shapes (alphabet, block length, radices)
+    /// cannot be combined.
+    #[error("incompatible shapes: {0}")]
+    Incompatible(&'static str),
+}
+
+/// Result alias of the crate.
+pub type Result<T> = std::result::Result<T, InfoError>;

@@ -1,0 +1,8 @@
+//! Validation of entrobot-info: reference vectors, properties, estimator bias, streaming, API.
+
+mod api;
+mod common;
+mod estimators;
+mod properties;
+mod streaming;
+mod vectors;
