@@ -468,8 +468,10 @@ pub(crate) fn check_window(v: &Var<'_>, span: usize) -> Result<()> {
     Ok(())
 }
 
-const CHUNK: usize = 2048;
+pub(crate) const CHUNK: usize = 2048;
 
+#[macro_export]
+#[doc(hidden)]
 macro_rules! with_run {
     ($runs:expr, $i:expr, |$s:ident| $body:expr) => {
         match $runs {
@@ -497,18 +499,6 @@ macro_rules! with_run {
     };
 }
 
-/// `codes[j] = codes[j] * b + s[a + j]` for the chunk (vectorisable).
-#[inline]
-#[allow(clippy::unnecessary_cast)] // generic over the symbol types through a macro
-fn fill_u32(codes: &mut [u32], vr: &VarRuns<'_>, run: usize, a: usize, b: u32) {
-    let m = codes.len();
-    with_run!(vr, run, |s| {
-        for (c, &x) in codes.iter_mut().zip(&s[a..a + m]) {
-            *c = c.wrapping_mul(b).wrapping_add(x as u32);
-        }
-    })
-}
-
 #[inline]
 #[allow(clippy::unnecessary_cast)]
 fn fill_u64(codes: &mut [u64], vr: &VarRuns<'_>, run: usize, a: usize, b: u64) {
@@ -518,76 +508,6 @@ fn fill_u64(codes: &mut [u64], vr: &VarRuns<'_>, run: usize, a: usize, b: u64) {
             *c = c.wrapping_mul(b).wrapping_add(x as u64);
         }
     })
-}
-
-/// Interleaved u32 count tables (4 copies for small spaces, to break store-to-load chains).
-struct Hist {
-    mask: usize,
-    copies: usize,
-    t: Vec<u32>,
-    since_flush: u64,
-    out: Vec<u64>,
-}
-
-impl Hist {
-    fn new(space: usize) -> Self {
-        let size = space.next_power_of_two().max(1);
-        let copies = if size <= 1 << 14 { 4 } else { 1 };
-        Hist {
-            mask: size - 1,
-            copies,
-            t: vec![0; size * copies],
-            since_flush: 0,
-            out: vec![0; space],
-        }
-    }
-
-    #[inline]
-    fn add(&mut self, codes: &[u32]) {
-        if self.since_flush + codes.len() as u64 >= u32::MAX as u64 / 2 {
-            self.flush();
-        }
-        self.since_flush += codes.len() as u64;
-        let mask = self.mask;
-        if self.copies == 4 {
-            let size = mask + 1;
-            let (t0, rest) = self.t.split_at_mut(size);
-            let (t1, rest) = rest.split_at_mut(size);
-            let (t2, t3) = rest.split_at_mut(size);
-            let mut it = codes.chunks_exact(4);
-            for c in &mut it {
-                t0[c[0] as usize & mask] += 1;
-                t1[c[1] as usize & mask] += 1;
-                t2[c[2] as usize & mask] += 1;
-                t3[c[3] as usize & mask] += 1;
-            }
-            for &c in it.remainder() {
-                t0[c as usize & mask] += 1;
-            }
-        } else {
-            let t = &mut self.t[..mask + 1];
-            for &c in codes {
-                t[c as usize & mask] += 1;
-            }
-        }
-    }
-
-    fn flush(&mut self) {
-        let size = self.mask + 1;
-        for k in 0..self.copies {
-            let t = &mut self.t[k * size..(k + 1) * size];
-            for (o, c) in self.out.iter_mut().zip(t.iter_mut()) {
-                *o += *c as u64;
-                *c = 0;
-            }
-        }
-        self.since_flush = 0;
-    }
-
-    fn finish(mut self) -> Vec<u64> {
-        self.flush();
-        self.out
-    }
 }
 
 /// Byte histogram with four interleaved tables.
@@ -644,30 +564,7 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
     }
 
     if space <= DENSE_LIMIT {
-        let mut hist = Hist::new(space as usize);
-        let mut codes = vec![0u32; CHUNK];
-        for run in 0..n_runs {
-            let n = vars[0].runs.run_len(run);
-            if n < span {
-                continue;
-            }
-            let nw = n - span + 1;
-            let mut start = 0;
-            while start < nw {
-                let m = CHUNK.min(nw - start);
-                let cs = &mut codes[..m];
-                cs.fill(0);
-                for c in comps {
-                    let v = &vars[c.var];
-                    for d in 0..c.len {
-                        fill_u32(cs, &v.runs, run, start + c.offset + d, v.base as u32);
-                    }
-                }
-                hist.add(cs);
-                start += m;
-            }
-        }
-        let counts = hist.finish();
+        let counts = crate::kernel::count_dense(vars, comps, span, space as usize);
         out.total = counts.iter().sum();
         out.table = Table::Dense(counts);
     } else {

@@ -60,6 +60,7 @@
 pub mod counts;
 pub mod entropy;
 pub mod error;
+mod kernel;
 pub mod local;
 pub mod measures;
 mod special;

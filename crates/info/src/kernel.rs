@@ -1,0 +1,428 @@
+//! Dense window-counting kernel: per chunk of windows, build the joint codes column by column
+//! (vectorisable multiply-adds, in `u16` lanes when the joint space fits, else `u32`), then
+//! count them in interleaved tables (several copies break store-to-load dependencies when
+//! consecutive windows hit the same bin). Compiled twice — baseline and AVX2 — and chosen at run
+//! time.
+
+use crate::counts::{CHUNK, Comp, Var};
+use crate::symbol::VarRuns;
+
+/// An unsigned code type for the dense kernel.
+trait Code: Copy + Default {
+    fn from_u64(v: u64) -> Self;
+    fn mul_add(self, b: Self, x: Self) -> Self;
+    fn idx(self) -> usize;
+}
+
+impl Code for u16 {
+    #[inline(always)]
+    fn from_u64(v: u64) -> Self {
+        v as u16
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, x: Self) -> Self {
+        self.wrapping_mul(b).wrapping_add(x)
+    }
+    #[inline(always)]
+    fn idx(self) -> usize {
+        self as usize
+    }
+}
+
+impl Code for u32 {
+    #[inline(always)]
+    fn from_u64(v: u64) -> Self {
+        v as u32
+    }
+    #[inline(always)]
+    fn mul_add(self, b: Self, x: Self) -> Self {
+        self.wrapping_mul(b).wrapping_add(x)
+    }
+    #[inline(always)]
+    fn idx(self) -> usize {
+        self as usize
+    }
+}
+
+/// `codes[j] = codes[j] * b + s[a + j]`.
+#[inline(always)]
+#[allow(clippy::unnecessary_cast)]
+fn fill<C: Code>(codes: &mut [C], vr: &VarRuns<'_>, run: usize, a: usize, b: C) {
+    let m = codes.len();
+    crate::with_run!(vr, run, |s| {
+        for (c, &x) in codes.iter_mut().zip(&s[a..a + m]) {
+            *c = c.mul_add(b, C::from_u64(x as u64));
+        }
+    })
+}
+
+/// `out[j] = p[j] * mult + p[j + shift]` (block doubling).
+#[inline(always)]
+fn combine<C: Code>(out: &mut [C], p: &[C], shift: usize, mult: C) {
+    let m = out.len();
+    for ((o, &hi), &lo) in out.iter_mut().zip(&p[..m]).zip(&p[shift..shift + m]) {
+        *o = hi.mul_add(mult, lo);
+    }
+}
+
+/// Interleaved u32 count tables, flushed to u64 before they can overflow.
+struct Hist {
+    mask: usize,
+    copies: usize,
+    t: Vec<u32>,
+    since_flush: u64,
+    out: Vec<u64>,
+    /// Tuple packing: `tuple` consecutive codes counted as one index of a `space^tuple` table
+    /// (fewer increments); each tuple adds one count to each of its codes at flush time.
+    tuple: usize,
+    tt: Vec<u32>,
+}
+
+/// Largest table (entries) used for tuple packing and strided blocks: 64 KiB of u32 counters.
+const PACK_LIMIT: usize = 1 << 14;
+
+impl Hist {
+    fn new(space: usize) -> Self {
+        let size = space.next_power_of_two().max(1);
+        let copies = if size <= 1 << 10 {
+            8
+        } else if size <= 1 << 14 {
+            4
+        } else {
+            1
+        };
+        let tuple = if space.pow(3) <= PACK_LIMIT {
+            3
+        } else if space * space <= PACK_LIMIT {
+            2
+        } else {
+            1
+        };
+        let tt = if tuple > 1 {
+            vec![0; space.pow(tuple as u32)]
+        } else {
+            Vec::new()
+        };
+        Hist {
+            mask: size - 1,
+            copies,
+            t: vec![0; size * copies],
+            since_flush: 0,
+            out: vec![0; space],
+            tuple,
+            tt,
+        }
+    }
+
+    #[inline(always)]
+    fn add<C: Code>(&mut self, codes: &[C]) {
+        if self.since_flush + codes.len() as u64 >= (u32::MAX / 2) as u64 {
+            self.flush();
+        }
+        self.since_flush += codes.len() as u64;
+        let mask = self.mask;
+        let size = mask + 1;
+        let sp = self.out.len();
+        if self.tuple == 2 {
+            let mut it = codes.chunks_exact(2);
+            for c in &mut it {
+                self.tt[c[0].idx() * sp + c[1].idx()] += 1;
+            }
+            for &c in it.remainder() {
+                self.t[c.idx() & mask] += 1;
+            }
+            return;
+        }
+        if self.tuple == 3 {
+            let mut it = codes.chunks_exact(3);
+            for c in &mut it {
+                self.tt[(c[0].idx() * sp + c[1].idx()) * sp + c[2].idx()] += 1;
+            }
+            for &c in it.remainder() {
+                self.t[c.idx() & mask] += 1;
+            }
+            return;
+        }
+        match self.copies {
+            8 => {
+                let t = &mut self.t[..8 * size];
+                let mut it = codes.chunks_exact(8);
+                for c in &mut it {
+                    for (k, &ck) in c.iter().enumerate() {
+                        t[k * size + (ck.idx() & mask)] += 1;
+                    }
+                }
+                for &c in it.remainder() {
+                    t[c.idx() & mask] += 1;
+                }
+            }
+            4 => {
+                let (t0, rest) = self.t.split_at_mut(size);
+                let (t1, rest) = rest.split_at_mut(size);
+                let (t2, t3) = rest.split_at_mut(size);
+                let mut it = codes.chunks_exact(4);
+                for c in &mut it {
+                    t0[c[0].idx() & mask] += 1;
+                    t1[c[1].idx() & mask] += 1;
+                    t2[c[2].idx() & mask] += 1;
+                    t3[c[3].idx() & mask] += 1;
+                }
+                for &c in it.remainder() {
+                    t0[c.idx() & mask] += 1;
+                }
+            }
+            _ => {
+                let t = &mut self.t[..size];
+                for &c in codes {
+                    t[c.idx() & mask] += 1;
+                }
+            }
+        }
+    }
+
+    fn flush(&mut self) {
+        let sp = self.out.len();
+        if self.tuple > 1 {
+            for (idx, n) in self.tt.iter_mut().enumerate() {
+                if *n > 0 {
+                    let mut rest = idx;
+                    for _ in 0..self.tuple {
+                        self.out[rest % sp] += *n as u64;
+                        rest /= sp;
+                    }
+                    *n = 0;
+                }
+            }
+        }
+        let size = self.mask + 1;
+        for k in 0..self.copies {
+            let t = &mut self.t[k * size..(k + 1) * size];
+            for (o, c) in self.out.iter_mut().zip(t.iter_mut()) {
+                *o += *c as u64;
+                *c = 0;
+            }
+        }
+        self.since_flush = 0;
+    }
+
+    fn finish(mut self) -> Vec<u64> {
+        self.flush();
+        self.out
+    }
+}
+
+#[inline(always)]
+fn body<C: Code>(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) -> Vec<u64> {
+    let mut hist = Hist::new(space);
+    let n_runs = vars[0].runs.n_runs();
+    // One long block of one variable: build codes by doubling (log2 L passes instead of L).
+    let doubling = match comps {
+        [c] if c.len >= 4 && c.offset == 0 && span == c.len => Some(*c),
+        _ => None,
+    };
+    // A short contiguous block of one variable (e.g. AIS past+next) whose longer blocks still fit
+    // a small table: count blocks of length L + j − 1 at every j-th position instead — each
+    // covers j consecutive L-windows, so j times fewer increments.
+    let block_len = {
+        let contiguous = comps.iter().all(|c| c.var == comps[0].var)
+            && comps
+                .iter()
+                .scan(0usize, |off, c| {
+                    let ok = c.offset == *off;
+                    *off += c.len;
+                    Some(ok)
+                })
+                .all(|ok| ok);
+        let total: usize = comps.iter().map(|c| c.len).sum();
+        (contiguous && total == span && doubling.is_none()).then_some(total)
+    };
+    if let Some(l) = block_len {
+        let b = vars[comps[0].var].base as usize;
+        let mut j = 1;
+        while j < 4
+            && b.checked_pow((l + j) as u32)
+                .is_some_and(|v| v <= PACK_LIMIT)
+        {
+            j += 1;
+        }
+        if j >= 2 {
+            return strided_blocks::<C>(&vars[comps[0].var], l, j, space, hist);
+        }
+    }
+    let mut codes = [C::default(); CHUNK];
+    let mut bufs: Vec<Vec<C>> = Vec::new();
+    for run in 0..n_runs {
+        let n = vars[0].runs.run_len(run);
+        if n < span {
+            continue;
+        }
+        let nw = n - span + 1;
+        let mut start = 0;
+        while start < nw {
+            let m = CHUNK.min(nw - start);
+            if let Some(c) = doubling {
+                let v = &vars[c.var];
+                let b = v.base;
+                let l = c.len;
+                // Pieces of length 1, 2, 4, … up to the largest power of two ≤ l.
+                let mut p = 1usize;
+                if bufs.is_empty() {
+                    bufs.push(vec![C::default(); CHUNK + l]);
+                }
+                let first = &mut bufs[0][..m + l - 1];
+                first.fill(C::default());
+                fill(first, &v.runs, run, start, C::from_u64(b));
+                let mut level = 0;
+                while 2 * p <= l {
+                    if bufs.len() <= level + 1 {
+                        bufs.push(vec![C::default(); CHUNK + l]);
+                    }
+                    let (lo, hi) = bufs.split_at_mut(level + 1);
+                    let len = m + l - 2 * p;
+                    combine(
+                        &mut hi[0][..len],
+                        &lo[level][..len + p],
+                        p,
+                        C::from_u64(b.pow(p as u32)),
+                    );
+                    p *= 2;
+                    level += 1;
+                }
+                // Assemble l from the binary pieces, largest first.
+                let cs = &mut codes[..m];
+                cs.copy_from_slice(&bufs[level][..m]);
+                let mut done = p;
+                let mut piece = p / 2;
+                let mut lv = level;
+                while done < l {
+                    lv -= 1;
+                    if done + piece <= l {
+                        let src = &bufs[lv][done..done + m];
+                        let mult = C::from_u64(b.pow(piece as u32));
+                        for (o, &s) in cs.iter_mut().zip(src) {
+                            *o = o.mul_add(mult, s);
+                        }
+                        done += piece;
+                    }
+                    piece /= 2;
+                }
+            } else {
+                let cs = &mut codes[..m];
+                cs.fill(C::default());
+                for c in comps {
+                    let v = &vars[c.var];
+                    for d in 0..c.len {
+                        fill(cs, &v.runs, run, start + c.offset + d, C::from_u64(v.base));
+                    }
+                }
+            }
+            hist.add(&codes[..m]);
+            start += m;
+        }
+    }
+    hist.finish()
+}
+
+/// Counts of the `l`-blocks of `v` via blocks of length `l + j − 1` at every `j`-th position
+/// (see `body`); the at most `j − 1` windows left at the end of each run are counted singly.
+#[inline(always)]
+fn strided_blocks<C: Code>(
+    v: &Var<'_>,
+    l: usize,
+    j: usize,
+    space: usize,
+    mut hist: Hist,
+) -> Vec<u64> {
+    let b = v.base as usize;
+    let long = l + j - 1;
+    let mut lt = vec![0u32; b.pow(long as u32)];
+    let mut since = 0u64;
+    let flush = |lt: &mut Vec<u32>, out: &mut Vec<u64>| {
+        for (q, n) in lt.iter_mut().enumerate() {
+            if *n > 0 {
+                for i in 0..j {
+                    // L-window at offset i inside the long block.
+                    let code = (q / b.pow((j - 1 - i) as u32)) % space;
+                    out[code] += *n as u64;
+                }
+                *n = 0;
+            }
+        }
+    };
+    let mut codes = [C::default(); CHUNK];
+    let per_chunk = CHUNK / j * j;
+    let mut single: Vec<C> = Vec::new();
+    for run in 0..v.runs.n_runs() {
+        let n = v.runs.run_len(run);
+        if n < l {
+            continue;
+        }
+        let nw = n - l + 1;
+        let groups = nw / j;
+        let positions = groups * j; // long windows needed at 0, j, 2j, …, (groups − 1) j
+        let mut start = 0;
+        while start < positions {
+            let m = per_chunk.min(positions - start);
+            // Long-window codes at every position of the chunk with a full long window.
+            let full = m - (j - 1);
+            let cs = &mut codes[..full];
+            cs.fill(C::default());
+            for d in 0..long {
+                fill(cs, &v.runs, run, start + d, C::from_u64(b as u64));
+            }
+            for &c in cs.iter().step_by(j) {
+                lt[c.idx()] += 1;
+            }
+            since += (full as u64).div_ceil(j as u64);
+            if since >= (u32::MAX / 2) as u64 {
+                flush(&mut lt, &mut hist.out);
+                since = 0;
+            }
+            start += m;
+        }
+        // Remaining l-windows at positions groups·j .. nw.
+        let rest = nw - positions;
+        if rest > 0 {
+            single.clear();
+            single.resize(rest, C::default());
+            for d in 0..l {
+                fill(
+                    &mut single,
+                    &v.runs,
+                    run,
+                    positions + d,
+                    C::from_u64(b as u64),
+                );
+            }
+            hist.add(&single);
+        }
+    }
+    flush(&mut lt, &mut hist.out);
+    hist.finish()
+}
+
+#[inline(always)]
+fn dispatch(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) -> Vec<u64> {
+    if space <= 1 << 16 {
+        body::<u16>(vars, comps, span, space)
+    } else {
+        body::<u32>(vars, comps, span, space)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn dispatch_avx2(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) -> Vec<u64> {
+    dispatch(vars, comps, span, space)
+}
+
+/// Dense counts (length `space`) of the windows described by `comps`; the joint space must be
+/// at most `2^32` (callers keep it under [`crate::DENSE_LIMIT`]).
+pub(crate) fn count_dense(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) -> Vec<u64> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU supports AVX2, checked just above.
+        return unsafe { dispatch_avx2(vars, comps, span, space) };
+    }
+    dispatch(vars, comps, span, space)
+}
