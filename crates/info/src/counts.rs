@@ -551,8 +551,13 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
         && let VarRuns::U8(rs) = &vars[*var].runs
     {
         let mut h = [0u64; 256];
+        let b = vars[*var].base as usize;
         for r in rs {
-            byte_hist(r, &mut h);
+            if b <= crate::kernel::SMALL_ALPHABET {
+                crate::kernel::count_small_bytes(r, b, &mut h);
+            } else {
+                byte_hist(r, &mut h);
+            }
         }
         if let Table::Dense(d) = &mut out.table {
             for (o, &c) in d.iter_mut().zip(h.iter()) {

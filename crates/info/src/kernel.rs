@@ -426,3 +426,46 @@ pub(crate) fn count_dense(vars: &[Var<'_>], comps: &[Comp], span: usize, space: 
     }
     dispatch(vars, comps, span, space)
 }
+
+/// Largest alphabet counted by [`count_small_bytes`].
+pub(crate) const SMALL_ALPHABET: usize = 16;
+
+/// Histogram of a byte series whose symbols are all `< b ≤ 16`, by vector compares: for each
+/// symbol, 64 byte-lanes count its matches (at most 255 per lane before they are summed).
+#[inline(always)]
+fn small_bytes_body(s: &[u8], b: usize, out: &mut [u64; 256]) {
+    const LANES: usize = 64;
+    for chunk in s.chunks(255 * LANES) {
+        let mut acc = [[0u8; LANES]; SMALL_ALPHABET];
+        let mut it = chunk.chunks_exact(LANES);
+        for block in &mut it {
+            for (v, a) in acc.iter_mut().enumerate().take(b) {
+                for (x, &c) in a.iter_mut().zip(block) {
+                    *x += (c == v as u8) as u8;
+                }
+            }
+        }
+        for &c in it.remainder() {
+            out[c as usize] += 1;
+        }
+        for (v, a) in acc.iter().enumerate().take(b) {
+            out[v] += a.iter().map(|&x| x as u64).sum::<u64>();
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn small_bytes_avx2(s: &[u8], b: usize, out: &mut [u64; 256]) {
+    small_bytes_body(s, b, out)
+}
+
+/// Adds the histogram of `s` (every symbol `< b`, `b ≤ 16`) to `out`.
+pub(crate) fn count_small_bytes(s: &[u8], b: usize, out: &mut [u64; 256]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU supports AVX2, checked just above.
+        return unsafe { small_bytes_avx2(s, b, out) };
+    }
+    small_bytes_body(s, b, out)
+}

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Compare entrobot-info with PyInform on the benchmark figures (10^7 symbols by default).
+#
+#   bash benches/compare_pyinform.sh [N] [REPS]
+#
+# Creates a venv under target/ (or $CARGO_TARGET_DIR), installs pyinform and numpy, writes
+# x = numpy.random.default_rng(1).integers(0, 5, size=N, dtype=numpy.int32) as one byte per
+# symbol, times PyInform in Python on the int32 array and entrobot-info through the release
+# example crates/info/examples/compare.rs on the same bytes (y[t] = min(x[t], x[t-1]) on both
+# sides, computed outside the timings), and prints per figure: PyInform ms, entrobot ms, ratio,
+# and both values. Medians over REPS runs after one warm-up.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+N="${1:-10000000}"
+REPS="${2:-7}"
+TARGET="${CARGO_TARGET_DIR:-target}"
+VENV="$TARGET/bench-venv"
+DATA="$TARGET/bench-data"
+mkdir -p "$DATA"
+
+if [ ! -x "$VENV/bin/python" ]; then
+  python3 -m venv "$VENV"
+fi
+"$VENV/bin/pip" install -q pyinform numpy
+
+X="$DATA/x_$N.u8"
+"$VENV/bin/python" - "$N" "$X" <<'PY'
+import sys, numpy
+n, path = int(sys.argv[1]), sys.argv[2]
+x = numpy.random.default_rng(1).integers(0, 5, size=n, dtype=numpy.int32)
+x.astype(numpy.uint8).tofile(path)
+PY
+
+cargo build --release -q -p entrobot-info --example compare
+"$TARGET/release/examples/compare" "$X" "$REPS" > "$DATA/entrobot.tsv"
+
+"$VENV/bin/python" - "$X" "$REPS" "$DATA/entrobot.tsv" <<'PY'
+import sys, time, numpy
+from pyinform import block_entropy, active_info, mutual_info, transfer_entropy
+
+path, reps, ours_path = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+x = numpy.fromfile(path, dtype=numpy.uint8).astype(numpy.int32)
+y = x.copy()
+y[1:] = numpy.minimum(x[1:], x[:-1])
+
+def median_ms(f):
+    out = f()  # warm-up
+    times = []
+    for _ in range(reps):
+        t = time.perf_counter()
+        out = f()
+        times.append((time.perf_counter() - t) * 1e3)
+    times.sort()
+    return times[len(times) // 2], out
+
+figures = [
+    ("plugin_H", lambda: block_entropy(x, 1)),
+    ("block_H_1..8", lambda: [block_entropy(x, k) for k in range(1, 9)]),
+    ("AIS_k3", lambda: active_info(x, 3)),
+    ("MI_xy", lambda: mutual_info(x, y)),
+    ("TE_x_to_y_k1", lambda: transfer_entropy(x, y, 1)),
+]
+ours = {}
+for line in open(ours_path):
+    name, ms, vals = line.rstrip("\n").split("\t")
+    ours[name] = (float(ms), [float(v) for v in vals.split(",")])
+
+print(f"n = {len(x)}, medians of {reps} runs")
+print(f"{'figure':<14} {'PyInform ms':>12} {'entrobot ms':>12} {'ratio':>7}  values (PyInform | entrobot)")
+worst = 0.0
+for name, f in figures:
+    ms, val = median_ms(f)
+    vals = val if isinstance(val, list) else [val]
+    oms, ovals = ours[name]
+    diff = max(abs(a - b) / max(abs(a), 1e-300) if a != 0 else abs(b) for a, b in zip(vals, ovals))
+    worst = max(worst, diff)
+    fmt = lambda vs: ",".join(f"{v:.12g}" for v in vs)
+    print(f"{name:<14} {ms:>12.2f} {oms:>12.2f} {ms / oms:>6.1f}x  {fmt(vals)} | {fmt(ovals)}  (max rel diff {diff:.1e})")
+print(f"largest relative difference of values: {worst:.1e}")
+PY
