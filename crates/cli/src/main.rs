@@ -137,6 +137,8 @@ fn load(
     };
     overrides(&mut config);
     config.validate(&origin)?;
+    // Record every learner key with the value it takes.
+    config.learner = config.learner.resolved();
     Ok(config)
 }
 

@@ -4,8 +4,9 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
+use entrobot_sim::learner::DEFAULT_EPSILON;
 use entrobot_sim::{
-    ForwardStop, LearnerParams, LearningParams, ParamError, UpdateRule, WorldParams,
+    Explorer, ForwardStop, LearnerKind, LearnerParams, LearningParams, ParamError, WorldParams,
 };
 use serde::{Deserialize, Serialize};
 
@@ -96,8 +97,9 @@ impl ExperimentConfig {
             path: path.display().to_string(),
             source,
         })?;
-        let config = Self::from_toml_str(&text, &path.display().to_string())?;
+        let mut config = Self::from_toml_str(&text, &path.display().to_string())?;
         config.validate(&path.display().to_string())?;
+        config.learner = config.learner.resolved();
         Ok(config)
     }
 
@@ -141,6 +143,7 @@ impl ExperimentConfig {
         };
         self.world.validate().map_err(range)?;
         self.learning.validate().map_err(range)?;
+        self.learner.validate().map_err(range)?;
         if self.evaluation.runs == 0 {
             return Err(range(ParamError::new(
                 "evaluation.runs",
@@ -170,10 +173,6 @@ impl ExperimentConfig {
             ForwardStop::First => "first",
             ForwardStop::Both => "both",
         };
-        let update = match self.learner.update {
-            UpdateRule::EveryMove => "every-move",
-            UpdateRule::OnReward => "on-reward",
-        };
         let mut s = String::new();
         let _ = write!(
             s,
@@ -201,10 +200,7 @@ forward_stop = \"{stop}\"      # \"first\": a move ends when the first front sen
 moves = {lm}                # moves in the learning trial, counted from 0
 episode_length = {el}         # move t explores when t mod episode_length == 0
 
-[learner]
-kind = \"paper\"             # on-policy Monte Carlo control with one-step sample means (SPEC §5)
-update = \"{update}\"        # re-evaluate the policy after \"every-move\" or only \"on-reward\"
-
+{learner}
 [evaluation]
 runs = {er}                # frozen runs per policy (1 = the paper's protocol)
 moves = {ev}               # moves per run
@@ -223,11 +219,98 @@ moves = {ev}               # moves per run
             sh = fmt_f64(w.start_heading),
             lm = self.learning.moves,
             el = self.learning.episode_length,
+            learner = learner_section(&self.learner),
             er = self.evaluation.runs,
             ev = self.evaluation.moves,
         );
         s
     }
+}
+
+/// The `[learner]` section for `params`' kind as commented TOML: every key of that kind,
+/// with its value (or, where unset, its default in a comment).
+pub fn learner_section(params: &LearnerParams) -> String {
+    fn kebab<T: Serialize>(v: &T) -> String {
+        serde_json::to_value(v)
+            .ok()
+            .and_then(|v| v.as_str().map(str::to_string))
+            .unwrap_or_default()
+    }
+    let kind = params.kind;
+    let what = match kind {
+        LearnerKind::Paper => {
+            "the paper's on-policy Monte Carlo control with one-step values (SPEC §5)"
+        }
+        LearnerKind::MonteCarlo => {
+            "on-policy Monte Carlo control with returns to the episode's end"
+        }
+        LearnerKind::QLearning => "tabular Q-learning",
+        LearnerKind::Sarsa => "tabular SARSA",
+    };
+    let mut s = format!("[learner]\nkind = \"{}\"          # {what}\n", kind.name());
+    let e = params.explorer(1);
+    for &key in LearnerParams::keys(kind) {
+        let (value, note): (Option<String>, &str) = match key {
+            "update" => (
+                Some(format!("\"{}\"", kebab(&params.update_rule()))),
+                "re-evaluate the policy after \"every-move\" or only \"on-reward\" (Choice)",
+            ),
+            "estimate" => (
+                Some(format!(
+                    "\"{}\"",
+                    kebab(&params.estimate.unwrap_or_default())
+                )),
+                "value of a state-action pair: \"mean\" or \"max\" of its rewards",
+            ),
+            "returns" => (
+                Some(format!(
+                    "\"{}\"",
+                    kebab(&params.returns.unwrap_or_default())
+                )),
+                "\"immediate\" reward or discounted sum to the \"episode\" end",
+            ),
+            "visits" => (
+                Some(format!("\"{}\"", kebab(&params.visits.unwrap_or_default()))),
+                "update \"every\" visit or only the \"first\" of a pair per episode",
+            ),
+            "alpha" => (
+                params.alpha_or_default().map(fmt_f64),
+                "step size in (0, 1]; unset: sample means",
+            ),
+            "gamma" => (
+                Some(fmt_f64(params.gamma_or_default())),
+                "discount in [0, 1]",
+            ),
+            "exploration" => (
+                Some(format!(
+                    "\"{}\"",
+                    kebab(&params.exploration.unwrap_or_default())
+                )),
+                "\"paper\": explore when t mod episode_length == 0; or \"epsilon-greedy\"",
+            ),
+            "epsilon" => (
+                Some(fmt_f64(match e {
+                    Explorer::EpsilonGreedy { epsilon, .. } => epsilon,
+                    Explorer::Paper { .. } => params.epsilon.unwrap_or(DEFAULT_EPSILON),
+                })),
+                "ε of epsilon-greedy, in [0, 1] (greedy taken with probability 1 − ε + ε/5)",
+            ),
+            "epsilon_decay" => (
+                Some(fmt_f64(params.epsilon_decay.unwrap_or(1.0))),
+                "ε is multiplied by this after every move, in (0, 1]",
+            ),
+            "initial_value" => (
+                Some(fmt_f64(params.initial_value.unwrap_or(0.0))),
+                "value of an untried action (larger is optimistic)",
+            ),
+            _ => (None, ""),
+        };
+        match value {
+            Some(v) => s.push_str(&format!("{key} = {v}    # {note}\n")),
+            None => s.push_str(&format!("# {key} = 0.1    # {note}\n")),
+        }
+    }
+    s
 }
 
 /// A float as TOML: always with a decimal point, shortest round-trip digits.
@@ -246,15 +329,28 @@ mod tests {
 
     #[test]
     fn commented_default_reads_back() {
-        let d = ExperimentConfig::default();
+        let d = ExperimentConfig {
+            learner: LearnerParams::default().resolved(),
+            ..ExperimentConfig::default()
+        };
         let back = ExperimentConfig::from_toml_str(&d.to_commented_toml(), "t").unwrap();
         assert_eq!(back, d);
         let mut c = d.clone();
         c.world.start_x = Some(20.0);
-        c.learner.update = UpdateRule::OnReward;
+        c.learner.update = Some(entrobot_sim::UpdateRule::OnReward);
         c.world.forward_stop = ForwardStop::Both;
         let back = ExperimentConfig::from_toml_str(&c.to_commented_toml(), "t").unwrap();
         assert_eq!(back, c);
+        for kind in LearnerKind::ALL {
+            let c = ExperimentConfig {
+                learner: LearnerParams::of_kind(kind).resolved(),
+                ..ExperimentConfig::default()
+            };
+            let text = c.to_commented_toml();
+            let back = ExperimentConfig::from_toml_str(&text, "t").unwrap();
+            back.validate("t").unwrap();
+            assert_eq!(back.learner.resolved(), c.learner, "{text}");
+        }
     }
 
     #[test]

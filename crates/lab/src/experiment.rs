@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use entrobot_sim::{
-    Environment, PaperLearner, Policy, PolicyRecord, Pose, RobotWorld, RolloutStep, SensorState,
+    AnyLearner, Environment, Policy, PolicyRecord, Pose, RobotWorld, RolloutStep, SensorState,
     StreamKind, StreamPath, learner::LearningTrial, rollout, run_learning_trial, stream,
     stream_seed,
 };
@@ -20,7 +20,12 @@ use crate::stats::Estimate;
 /// configuration must be valid.
 pub fn learning_trial(config: &ExperimentConfig, trial: u64) -> LearningTrial<Pose> {
     let mut world = world(config);
-    let mut learner = PaperLearner::new(world.n_states(), world.n_actions(), config.learner.update);
+    let mut learner = AnyLearner::new(
+        world.n_states(),
+        world.n_actions(),
+        &config.learner,
+        &config.learning,
+    );
     let path = StreamPath::Learning { trial };
     let mut agent = stream(config.seed, StreamKind::Agent, path);
     run_learning_trial(
@@ -200,6 +205,13 @@ pub struct Reproduction {
 /// Runs learning trial `trial` and evaluates every policy of its history. The configuration
 /// must be valid.
 pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
+    reproduce_with(config, trial, true)
+}
+
+/// [`reproduce`], recording each policy's first-run trajectory only if `trajectories` (a
+/// study needs none: its policies then have empty trajectories; every other result is the
+/// same).
+pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool) -> Reproduction {
     let t0 = Instant::now();
     let learning = learning_trial(config, trial);
     let t1 = Instant::now();
@@ -213,16 +225,19 @@ pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
         .iter()
         .zip(evaluations)
         .map(|(record, evaluation)| {
-            let mut trajectory = Vec::with_capacity(config.evaluation.moves as usize);
-            evaluation_run(
-                config,
-                &mut world(config),
-                &record.policy,
-                trial,
-                record.number as u64,
-                0,
-                |s| trajectory.push(s),
-            );
+            let mut trajectory = Vec::new();
+            if trajectories {
+                trajectory.reserve(config.evaluation.moves as usize);
+                evaluation_run(
+                    config,
+                    &mut world(config),
+                    &record.policy,
+                    trial,
+                    record.number as u64,
+                    0,
+                    |s| trajectory.push(s),
+                );
+            }
             EvaluatedPolicy {
                 prediction: predict(&record.policy, &learning.visited),
                 record: record.clone(),

@@ -22,32 +22,398 @@ pub enum UpdateRule {
     OnReward,
 }
 
-/// Which learner drives a trial. Only the paper's learner exists so far.
+/// Which learner drives a trial (the `[learner]` section's `kind`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum LearnerKind {
-    /// The paper's on-policy Monte Carlo control with one-step sample-mean values.
+    /// The paper's on-policy Monte Carlo control with one-step values (SPEC §5).
     #[default]
     Paper,
+    /// On-policy Monte Carlo control with returns to the end of the episode.
+    MonteCarlo,
+    /// Tabular Q-learning (off-policy TD control).
+    QLearning,
+    /// Tabular SARSA (on-policy TD control).
+    Sarsa,
 }
 
-/// The parameters of the learning trial and of its learner (the `[learning]` and
-/// `[learner]` sections of a configuration).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+impl LearnerKind {
+    /// The name used in configurations and on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            LearnerKind::Paper => "paper",
+            LearnerKind::MonteCarlo => "monte-carlo",
+            LearnerKind::QLearning => "q-learning",
+            LearnerKind::Sarsa => "sarsa",
+        }
+    }
+
+    /// Every kind.
+    pub const ALL: [LearnerKind; 4] = [
+        LearnerKind::Paper,
+        LearnerKind::MonteCarlo,
+        LearnerKind::QLearning,
+        LearnerKind::Sarsa,
+    ];
+
+    /// The kind named `name`.
+    pub fn from_name(name: &str) -> Option<LearnerKind> {
+        Self::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+/// The value estimate of the paper's learner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ValueEstimate {
+    /// The sample mean of the rewards (the default, SPEC §5).
+    #[default]
+    Mean,
+    /// The best reward ever seen after the state-action pair (the paper's wording allows it).
+    Max,
+}
+
+/// The return a Monte Carlo learner averages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Returns {
+    /// The immediate reward of the move.
+    Immediate,
+    /// The (discounted) sum of rewards from the move to the end of its episode.
+    #[default]
+    Episode,
+}
+
+/// Which visits of a state-action pair in an episode a Monte Carlo learner updates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Visits {
+    /// Every visit.
+    #[default]
+    Every,
+    /// Only the first visit in each episode.
+    First,
+}
+
+/// How a learner explores.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum ExplorationKind {
+    /// The paper's schedule: move `t` draws uniformly over all actions when
+    /// `t mod episode_length == 0` and exploits otherwise.
+    #[default]
+    Paper,
+    /// ε-greedy: with probability ε (times `epsilon_decay^t`) a uniform draw over all
+    /// actions, so the greedy action is taken with probability `1 − ε + ε/5`.
+    EpsilonGreedy,
+}
+
+/// The parameters of the learner (the `[learner]` section). Keys that do not apply to the
+/// chosen `kind` must be left out; absent keys take the kind's documented default.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct LearnerParams {
     /// Which learner.
     pub kind: LearnerKind,
-    /// When the greedy policy is re-evaluated.
-    pub update: UpdateRule,
+    /// `paper`: when the greedy policy is re-evaluated (default `every-move`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub update: Option<UpdateRule>,
+    /// `paper`: the value estimate (default `mean`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub estimate: Option<ValueEstimate>,
+    /// `monte-carlo`: the return (default `episode`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub returns: Option<Returns>,
+    /// `monte-carlo`: every-visit or first-visit (default `every`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub visits: Option<Visits>,
+    /// Step size in (0, 1]. `monte-carlo`: constant-α updates when given, sample means when
+    /// absent (the default); `q-learning`, `sarsa`: default 0.1.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub alpha: Option<f64>,
+    /// Discount in [0, 1]. `monte-carlo`: default 1; `q-learning`, `sarsa`: default 0.9.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gamma: Option<f64>,
+    /// Every kind: the exploration schedule (default `paper`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub exploration: Option<ExplorationKind>,
+    /// ε of ε-greedy exploration, in [0, 1] (default 0.1).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon: Option<f64>,
+    /// ε is multiplied by this after every move, in (0, 1] (default 1: no decay).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub epsilon_decay: Option<f64>,
+    /// `monte-carlo`, `q-learning`, `sarsa`: the value of an untried action (default 0;
+    /// larger is optimistic).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub initial_value: Option<f64>,
 }
 
-impl Default for LearnerParams {
-    fn default() -> Self {
+/// Default step size of the TD learners.
+pub const DEFAULT_TD_ALPHA: f64 = 0.1;
+/// Default discount of the TD learners.
+pub const DEFAULT_TD_GAMMA: f64 = 0.9;
+/// Default ε of ε-greedy exploration.
+pub const DEFAULT_EPSILON: f64 = 0.1;
+
+impl LearnerParams {
+    /// The parameters of `kind` with every default.
+    pub fn of_kind(kind: LearnerKind) -> LearnerParams {
         LearnerParams {
-            kind: LearnerKind::Paper,
-            update: UpdateRule::EveryMove,
+            kind,
+            ..LearnerParams::default()
         }
+    }
+
+    /// The keys that apply to this learner's kind.
+    pub fn keys(kind: LearnerKind) -> &'static [&'static str] {
+        match kind {
+            LearnerKind::Paper => &[
+                "update",
+                "estimate",
+                "exploration",
+                "epsilon",
+                "epsilon_decay",
+            ],
+            LearnerKind::MonteCarlo => &[
+                "returns",
+                "visits",
+                "alpha",
+                "gamma",
+                "exploration",
+                "epsilon",
+                "epsilon_decay",
+                "initial_value",
+            ],
+            LearnerKind::QLearning | LearnerKind::Sarsa => &[
+                "alpha",
+                "gamma",
+                "exploration",
+                "epsilon",
+                "epsilon_decay",
+                "initial_value",
+            ],
+        }
+    }
+
+    fn given(&self) -> Vec<&'static str> {
+        let mut v = Vec::new();
+        let mut note = |present: bool, key| {
+            if present {
+                v.push(key)
+            }
+        };
+        note(self.update.is_some(), "update");
+        note(self.estimate.is_some(), "estimate");
+        note(self.returns.is_some(), "returns");
+        note(self.visits.is_some(), "visits");
+        note(self.alpha.is_some(), "alpha");
+        note(self.gamma.is_some(), "gamma");
+        note(self.exploration.is_some(), "exploration");
+        note(self.epsilon.is_some(), "epsilon");
+        note(self.epsilon_decay.is_some(), "epsilon_decay");
+        note(self.initial_value.is_some(), "initial_value");
+        v
+    }
+
+    /// Checks that every key given applies to the kind and is in range (keys prefixed
+    /// `learner.`).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let allowed = Self::keys(self.kind);
+        if let Some(key) = self.given().into_iter().find(|k| !allowed.contains(k)) {
+            return Err(ParamError::new(
+                &format!("learner.{key}"),
+                "(given)",
+                format!(
+                    "is not a key of kind = \"{}\" (its keys: {})",
+                    self.kind.name(),
+                    allowed.join(", ")
+                ),
+            ));
+        }
+        let check =
+            |key: &str, v: Option<f64>, lo: f64, lo_open: bool, hi: f64, range: &str| match v {
+                Some(x) if !x.is_finite() || x > hi || x < lo || (lo_open && x == lo) => Err(
+                    ParamError::new(&format!("learner.{key}"), x, format!("must lie in {range}")),
+                ),
+                _ => Ok(()),
+            };
+        check("alpha", self.alpha, 0.0, true, 1.0, "(0, 1]")?;
+        check("gamma", self.gamma, 0.0, false, 1.0, "[0, 1]")?;
+        check("epsilon", self.epsilon, 0.0, false, 1.0, "[0, 1]")?;
+        check(
+            "epsilon_decay",
+            self.epsilon_decay,
+            0.0,
+            true,
+            1.0,
+            "(0, 1]",
+        )?;
+        if let Some(v) = self.initial_value
+            && !v.is_finite()
+        {
+            return Err(ParamError::new(
+                "learner.initial_value",
+                v,
+                "must be a finite number",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The same learner with every key of its kind set to the value it uses (defaults filled
+    /// in), so that a manifest records every value. `alpha` of `monte-carlo` stays unset when
+    /// it means sample means.
+    pub fn resolved(&self) -> LearnerParams {
+        let keys = Self::keys(self.kind);
+        let has = |k: &str| keys.contains(&k);
+        let explorer = self.explorer(1);
+        LearnerParams {
+            kind: self.kind,
+            update: has("update").then(|| self.update_rule()),
+            estimate: has("estimate").then(|| self.estimate.unwrap_or_default()),
+            returns: has("returns").then(|| self.returns.unwrap_or_default()),
+            visits: has("visits").then(|| self.visits.unwrap_or_default()),
+            alpha: if has("alpha") {
+                self.alpha_or_default()
+            } else {
+                None
+            },
+            gamma: has("gamma").then(|| self.gamma_or_default()),
+            exploration: Some(self.exploration.unwrap_or_default()),
+            epsilon: Some(match explorer {
+                Explorer::EpsilonGreedy { epsilon, .. } => epsilon,
+                Explorer::Paper { .. } => self.epsilon.unwrap_or(DEFAULT_EPSILON),
+            }),
+            epsilon_decay: Some(self.epsilon_decay.unwrap_or(1.0)),
+            initial_value: has("initial_value").then(|| self.initial_value.unwrap_or(0.0)),
+        }
+    }
+
+    /// The update rule of the paper's learner.
+    pub fn update_rule(&self) -> UpdateRule {
+        self.update.unwrap_or_default()
+    }
+
+    /// The step size for this kind (`None`: sample means).
+    pub fn alpha_or_default(&self) -> Option<f64> {
+        match self.kind {
+            LearnerKind::QLearning | LearnerKind::Sarsa => {
+                Some(self.alpha.unwrap_or(DEFAULT_TD_ALPHA))
+            }
+            _ => self.alpha,
+        }
+    }
+
+    /// The discount for this kind.
+    pub fn gamma_or_default(&self) -> f64 {
+        match self.kind {
+            LearnerKind::QLearning | LearnerKind::Sarsa => self.gamma.unwrap_or(DEFAULT_TD_GAMMA),
+            _ => self.gamma.unwrap_or(1.0),
+        }
+    }
+
+    /// The exploration schedule, with its ε and decay.
+    pub fn explorer(&self, episode_length: u64) -> Explorer {
+        match self.exploration.unwrap_or_default() {
+            ExplorationKind::Paper => Explorer::Paper { episode_length },
+            ExplorationKind::EpsilonGreedy => Explorer::EpsilonGreedy {
+                epsilon: self.epsilon.unwrap_or(DEFAULT_EPSILON),
+                decay: self.epsilon_decay.unwrap_or(1.0),
+            },
+        }
+    }
+}
+
+/// An exploration schedule: how a learner picks its action from its greedy policy.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Explorer {
+    /// Explore (uniform over all actions) when `t mod episode_length == 0`, else exploit.
+    Paper {
+        /// Moves per episode.
+        episode_length: u64,
+    },
+    /// With probability `ε_t = epsilon · decay^t` explore, else exploit.
+    EpsilonGreedy {
+        /// The current ε.
+        epsilon: f64,
+        /// Its factor per move.
+        decay: f64,
+    },
+}
+
+impl Explorer {
+    /// The action for move `t` given the greedy action (`None` = RAND) and whether it was an
+    /// explore move. Exploiting a RAND state draws uniformly too (not counted as exploring).
+    /// Draws from `agent` only: the paper's schedule one draw per explore or RAND move;
+    /// ε-greedy one draw for the coin and one for a uniform action when needed.
+    #[inline]
+    pub fn choose(
+        &mut self,
+        t: u64,
+        greedy: Option<usize>,
+        n_actions: usize,
+        agent: &mut Stream,
+    ) -> (usize, bool) {
+        let explore = match self {
+            Explorer::Paper { episode_length } => t.is_multiple_of(*episode_length),
+            Explorer::EpsilonGreedy { epsilon, decay } => {
+                let e = *epsilon;
+                *epsilon *= *decay;
+                e > 0.0 && agent.random::<f64>() < e
+            }
+        };
+        match (explore, greedy) {
+            (false, Some(a)) => (a, false),
+            _ => (agent.random_range(0..n_actions), explore),
+        }
+    }
+}
+
+/// A learner driven through a learning trial by [`run_learning_trial`]: it chooses actions,
+/// observes transitions, and exposes its current greedy policy (RAND where it has no
+/// preference), so the trial records a policy history for every learner alike.
+pub trait Learner {
+    /// The greedy policy in effect.
+    fn policy(&self) -> &Policy;
+
+    /// The action for move `t` in `state`, and whether it was an explore move.
+    fn act(&mut self, t: u64, state: usize, agent: &mut Stream) -> (usize, bool);
+
+    /// Observes move `t`: `action` in `state` earned `reward` and led to `next`. Returns
+    /// whether the greedy policy changed (the change takes effect at move `t + 1`).
+    fn observe(
+        &mut self,
+        t: u64,
+        state: usize,
+        action: usize,
+        reward: f64,
+        next: usize,
+        agent: &mut Stream,
+    ) -> bool;
+
+    /// Called once after the last move (a learner with pending updates applies them).
+    /// Returns whether the greedy policy changed.
+    fn finish(&mut self) -> bool {
+        false
+    }
+}
+
+/// The greedy action of one state for the value-based learners: the largest value, ties kept
+/// on `current` if it is among the maxima, else the first maximum in action order; `None`
+/// (RAND) while no action has been tried or while all values are still equal.
+pub fn greedy_of(values: &[f64], tried: bool, current: Option<usize>) -> Option<usize> {
+    if !tried {
+        return None;
+    }
+    let first = values[0];
+    if values.iter().all(|&v| v == first) {
+        return None;
+    }
+    let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    match current {
+        Some(c) if values[c] == max => Some(c),
+        _ => values.iter().position(|&v| v == max),
     }
 }
 
@@ -91,24 +457,47 @@ impl LearningParams {
 /// `a` in `s`; the greedy policy takes, in each state, the action with the largest positive
 /// value among those tried, ties kept on the current action or else broken by action order
 /// (F, L, R, A, N); a state with no such action is RAND.
+///
+/// With `estimate = max`, `Q(s, a)` is instead the largest reward seen.
 #[derive(Debug, Clone)]
 pub struct PaperLearner {
     n_actions: usize,
     sum: Vec<f64>,
+    best: Vec<f64>,
     count: Vec<u64>,
     policy: Policy,
     update: UpdateRule,
+    estimate: ValueEstimate,
+    explorer: Explorer,
 }
 
 impl PaperLearner {
     /// A learner with no experience (policy all RAND) for `n_states` × `n_actions`.
+    /// It explores on the paper's schedule with 5-move episodes and uses sample means.
     pub fn new(n_states: usize, n_actions: usize, update: UpdateRule) -> PaperLearner {
         PaperLearner {
             n_actions,
             sum: vec![0.0; n_states * n_actions],
+            best: vec![f64::NEG_INFINITY; n_states * n_actions],
             count: vec![0; n_states * n_actions],
             policy: Policy::random(n_states),
             update,
+            estimate: ValueEstimate::Mean,
+            explorer: Explorer::Paper { episode_length: 5 },
+        }
+    }
+
+    /// The paper's learner as `params` configure it, exploring on `explorer`.
+    pub fn with_params(
+        n_states: usize,
+        n_actions: usize,
+        params: &LearnerParams,
+        explorer: Explorer,
+    ) -> PaperLearner {
+        PaperLearner {
+            estimate: params.estimate.unwrap_or_default(),
+            explorer,
+            ..PaperLearner::new(n_states, n_actions, params.update_rule())
         }
     }
 
@@ -120,7 +509,10 @@ impl PaperLearner {
     /// `Q(s, a)`, or `None` if `a` was never taken in `s`.
     pub fn value(&self, state: usize, action: usize) -> Option<f64> {
         let i = state * self.n_actions + action;
-        (self.count[i] > 0).then(|| self.sum[i] / self.count[i] as f64)
+        (self.count[i] > 0).then(|| match self.estimate {
+            ValueEstimate::Mean => self.sum[i] / self.count[i] as f64,
+            ValueEstimate::Max => self.best[i],
+        })
     }
 
     /// `n(s, a)`: how often `a` was taken in `s`.
@@ -151,6 +543,7 @@ impl PaperLearner {
     pub fn observe(&mut self, state: usize, action: usize, reward: f64) -> bool {
         let i = state * self.n_actions + action;
         self.sum[i] += reward;
+        self.best[i] = self.best[i].max(reward);
         self.count[i] += 1;
         match self.update {
             UpdateRule::EveryMove => self.reevaluate(state),
@@ -173,6 +566,31 @@ impl PaperLearner {
         } else {
             false
         }
+    }
+}
+
+impl Learner for PaperLearner {
+    fn policy(&self) -> &Policy {
+        &self.policy
+    }
+
+    #[inline]
+    fn act(&mut self, t: u64, state: usize, agent: &mut Stream) -> (usize, bool) {
+        let greedy = self.policy.get(state);
+        self.explorer.choose(t, greedy, self.n_actions, agent)
+    }
+
+    #[inline]
+    fn observe(
+        &mut self,
+        _t: u64,
+        state: usize,
+        action: usize,
+        reward: f64,
+        _next: usize,
+        _agent: &mut Stream,
+    ) -> bool {
+        PaperLearner::observe(self, state, action, reward)
     }
 }
 
@@ -244,21 +662,41 @@ pub struct LearningTrial<I> {
     pub visited: Vec<bool>,
 }
 
-/// Runs one learning trial of the paper's learner in `env` (SPEC §5): one continuous walk of
-/// `params.moves` moves from the start (the environment is reset with `world_seed`); move `t`
-/// explores (uniform over all actions, from `agent`) when `t mod episode_length == 0`,
-/// otherwise it exploits the policy in effect (RAND states draw uniformly from `agent`).
-/// A policy change made by move `t` takes effect at move `t + 1`.
-pub fn run_learning_trial<E: Environment>(
+/// Runs one learning trial of `learner` in `env` (SPEC §5): one continuous walk of
+/// `params.moves` moves from the start (the environment is reset with `world_seed`); the
+/// learner chooses each action (for the paper's learner: move `t` explores uniformly when
+/// `t mod episode_length == 0`, otherwise it exploits the policy in effect, RAND states
+/// drawing uniformly), drawing only from `agent`. A policy change made by move `t` takes
+/// effect at move `t + 1`; one made when the learner finishes is kept as a final entry with
+/// `T = 0`.
+pub fn run_learning_trial<E: Environment, L: Learner>(
     env: &mut E,
-    learner: &mut PaperLearner,
+    learner: &mut L,
     params: &LearningParams,
     world_seed: u64,
     agent: &mut Stream,
 ) -> LearningTrial<E::Info> {
-    let n_actions = env.n_actions();
-    let mut visited = vec![false; env.n_states()];
     let mut steps = Vec::with_capacity(params.moves as usize);
+    let (history, visited) =
+        drive_learning_trial(env, learner, params, world_seed, agent, |s| steps.push(s));
+    LearningTrial {
+        steps,
+        history,
+        visited,
+    }
+}
+
+/// [`run_learning_trial`] without keeping the moves: each is passed to `on_step`. Returns the
+/// policy history and the visited states.
+pub fn drive_learning_trial<E: Environment, L: Learner>(
+    env: &mut E,
+    learner: &mut L,
+    params: &LearningParams,
+    world_seed: u64,
+    agent: &mut Stream,
+    mut on_step: impl FnMut(LearningStep<E::Info>),
+) -> (PolicyHistory, Vec<bool>) {
+    let mut visited = vec![false; env.n_states()];
     let mut records = vec![PolicyRecord {
         number: 1,
         first_move: 0,
@@ -266,42 +704,40 @@ pub fn run_learning_trial<E: Environment>(
         policy: learner.policy().clone(),
     }];
     let mut state = env.reset(world_seed);
+    let change = |records: &mut Vec<PolicyRecord>, learner: &L, first_move: u64| {
+        let current = records.last_mut().expect("non-empty");
+        current.moves = first_move - current.first_move;
+        let number = current.number + 1;
+        records.push(PolicyRecord {
+            number,
+            first_move,
+            moves: 0,
+            policy: learner.policy().clone(),
+        });
+    };
     for t in 0..params.moves {
         visited[state] = true;
         let before = env.info();
-        let explore = t % params.episode_length == 0;
-        let action = match (explore, learner.policy().get(state)) {
-            (false, Some(a)) => a,
-            _ => agent.random_range(0..n_actions),
-        };
+        let (action, explore) = learner.act(t, state, agent);
         let step = env.step(action);
-        let number = records.len();
-        steps.push(LearningStep {
+        on_step(LearningStep {
             t,
             state,
             explore,
             action,
             reward: step.reward,
-            policy: number,
+            policy: records.len(),
             before,
         });
-        if learner.observe(state, action, step.reward) {
-            let current = records.last_mut().expect("non-empty");
-            current.moves = t + 1 - current.first_move;
-            records.push(PolicyRecord {
-                number: number + 1,
-                first_move: t + 1,
-                moves: 0,
-                policy: learner.policy().clone(),
-            });
+        if learner.observe(t, state, action, step.reward, step.state, agent) {
+            change(&mut records, learner, t + 1);
         }
         state = step.state;
     }
+    if learner.finish() {
+        change(&mut records, learner, params.moves);
+    }
     let last = records.last_mut().expect("non-empty");
     last.moves = params.moves - last.first_move;
-    LearningTrial {
-        steps,
-        history: PolicyHistory { records },
-        visited,
-    }
+    (PolicyHistory { records }, visited)
 }

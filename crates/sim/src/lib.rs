@@ -25,6 +25,7 @@
 
 pub mod env;
 pub mod learner;
+pub mod learners;
 pub mod policy;
 pub mod robot;
 pub mod rollout;
@@ -33,9 +34,11 @@ pub mod world;
 
 pub use env::{Environment, Step};
 pub use learner::{
-    LearnerKind, LearnerParams, LearningParams, LearningStep, LearningTrial, PaperLearner,
-    PolicyHistory, PolicyRecord, UpdateRule, run_learning_trial,
+    ExplorationKind, Explorer, Learner, LearnerKind, LearnerParams, LearningParams, LearningStep,
+    LearningTrial, PaperLearner, PolicyHistory, PolicyRecord, Returns, UpdateRule, ValueEstimate,
+    Visits, drive_learning_trial, greedy_of, run_learning_trial,
 };
+pub use learners::{AnyLearner, MonteCarloLearner, TdLearner, TdTarget};
 pub use policy::{ParsePolicyError, Policy};
 pub use robot::{Action, SensorState};
 pub use rollout::{RolloutStep, rollout};

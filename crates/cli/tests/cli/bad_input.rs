@@ -75,7 +75,17 @@ fn bad_configurations_are_refused_with_the_key() {
         "world.arena_width",
     );
     refused(&r, Some("seed = [\n"), "bad.toml:1");
-    refused(&r, Some("[learner]\nkind = \"sarsa\"\n"), "learner.kind");
+    refused(&r, Some("[learner]\nkind = \"dqn\"\n"), "learner.kind");
+    refused(&r, Some("[learner]\nalpha = 0.5\n"), "learner.alpha");
+    let q = "[learner]\nkind = \"q-learning\"\n";
+    refused(&r, Some(&format!("{q}alpha = 0.0\n")), "learner.alpha");
+    refused(&r, Some(&format!("{q}alpha = 1.5\n")), "learner.alpha");
+    refused(&r, Some(&format!("{q}gamma = -0.1\n")), "learner.gamma");
+    refused(&r, Some(&format!("{q}gamma = 1.01\n")), "learner.gamma");
+    refused(&r, Some(&format!("{q}epsilon = 2.0\n")), "learner.epsilon");
+    refused(&r, Some(&format!("{q}epsilon_decay = 0.0\n")), "learner.epsilon_decay");
+    refused(&r, Some(&format!("{q}update = \"on-reward\"\n")), "learner.update");
+    refused(&r, Some("[learner]\nkind = \"monte-carlo\"\nreturns = \"all\"\n"), "learner.returns");
     refused(
         &r,
         Some("[world]\nforward_stop = \"middle\"\n"),
