@@ -18,6 +18,7 @@ fn median_ms<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
         times.push(t.elapsed().as_secs_f64() * 1e3);
     }
     times.sort_by(f64::total_cmp);
+    eprintln!("  min {:.3} ms, median {:.3} ms", times[0], times[reps / 2]);
     (times[reps / 2], out)
 }
 

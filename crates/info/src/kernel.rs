@@ -80,6 +80,8 @@ struct Hist {
 
 /// Largest table (entries) used for tuple packing and strided blocks: 64 KiB of u32 counters.
 const PACK_LIMIT: usize = 1 << 14;
+/// Largest table (entries) for strided blocks.
+const STRIDE_LIMIT: usize = 1 << 14;
 
 impl Hist {
     fn new(space: usize) -> Self {
@@ -241,7 +243,7 @@ fn body<C: Code>(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) ->
         let mut j = 1;
         while j < 4
             && b.checked_pow((l + j) as u32)
-                .is_some_and(|v| v <= PACK_LIMIT)
+                .is_some_and(|v| v <= STRIDE_LIMIT)
         {
             j += 1;
         }

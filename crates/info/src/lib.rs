@@ -40,6 +40,28 @@
 //! bootstrap intervals ([`bootstrap_ci`]). The measures on series are plug-in; combine a
 //! [`JointCounts`] with an [`Estimator`] for bias-corrected joint entropies.
 //!
+//! ## Reference values matched (tests under `tests/validation`)
+//!
+//! Every value of `shared/vectors` whose definition is implemented here is matched to 1e-9
+//! relative / 1e-12 absolute: block entropies, AIS, entropy rates, excess entropies (also JIDT's
+//! log-base-b values), MI, conditional entropy, TE, the pooled ensemble values, plug-in,
+//! Miller–Madow, Chao–Shen, Zhang, shrinkage and Grassberger (1988 = infomeasure, 2003 = dit's
+//! `entropy_2`). Not matched, on purpose: the negative Grassberger values on a constant series
+//! (clamped to 0 here), infomeasure's NSB (NaN or another definition), and ndd's NSB beyond
+//! ~5e-5 (same definition, coarser quadrature; ours agrees with a SciPy high-precision
+//! integration to 1e-9). PyInform's *conditional* TE over several runs is not followed either:
+//! libinform 1.0 mixes the runs of the condition (it gives different values for two identical
+//! runs than for one); the pooled definition is used.
+//!
+//! ## Performance
+//!
+//! Counting is the whole cost. Dense tables (up to [`DENSE_LIMIT`] states) are filled chunk by
+//! chunk: codes are built column by column with vectorised multiply-adds (`u16` lanes when the
+//! joint space fits, AVX2 selected at run time), long blocks by doubling, and counted with
+//! interleaved tables, tuple packing (several consecutive codes as one index) or, for short
+//! blocks, longer blocks at every j-th position, so fewer increments are needed; small byte
+//! alphabets are histogrammed by vector compares. Shorter blocks are marginals of the longest.
+//!
 //! ## Example
 //!
 //! ```
