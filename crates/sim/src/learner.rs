@@ -704,8 +704,13 @@ pub fn drive_learning_trial<E: Environment, L: Learner>(
         policy: learner.policy().clone(),
     }];
     let mut state = env.reset(world_seed);
+    // A learner may update several states at once and end where it began: only a policy
+    // that really differs from the one in effect starts a new entry.
     let change = |records: &mut Vec<PolicyRecord>, learner: &L, first_move: u64| {
         let current = records.last_mut().expect("non-empty");
+        if current.policy == *learner.policy() {
+            return;
+        }
         current.moves = first_move - current.first_move;
         let number = current.number + 1;
         records.push(PolicyRecord {

@@ -3,6 +3,7 @@
 
 mod geometry;
 mod learner;
+mod learners;
 mod noise;
 mod value_stability;
 
