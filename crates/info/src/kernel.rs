@@ -75,7 +75,10 @@ struct Hist {
     /// Tuple packing: `tuple` consecutive codes counted as one index of a `space^tuple` table
     /// (fewer increments); each tuple adds one count to each of its codes at flush time.
     tuple: usize,
-    tt: Vec<u32>,
+    tt: Vec<u16>,
+    /// Wide shadow of `tt`: the `u16` counters (L1-resident) spill here before they can wrap.
+    tt_wide: Vec<u64>,
+    tt_since: usize,
 }
 
 /// Largest table (entries) used for tuple packing and strided blocks: 64 KiB of u32 counters.
@@ -112,7 +115,9 @@ impl Hist {
             since_flush: 0,
             out: vec![0; space],
             tuple,
+            tt_wide: vec![0; tt.len()],
             tt,
+            tt_since: 0,
         }
     }
 
@@ -122,6 +127,13 @@ impl Hist {
             self.flush();
         }
         self.since_flush += codes.len() as u64;
+        if self.tuple > 1 {
+            if self.tt_since + codes.len() >= u16::MAX as usize {
+                spill(&mut self.tt, &mut self.tt_wide);
+                self.tt_since = 0;
+            }
+            self.tt_since += codes.len();
+        }
         let mask = self.mask;
         let size = mask + 1;
         let sp = self.out.len();
@@ -185,11 +197,13 @@ impl Hist {
     fn flush(&mut self) {
         let sp = self.out.len();
         if self.tuple > 1 {
-            for (idx, n) in self.tt.iter_mut().enumerate() {
+            spill(&mut self.tt, &mut self.tt_wide);
+            self.tt_since = 0;
+            for (idx, n) in self.tt_wide.iter_mut().enumerate() {
                 if *n > 0 {
                     let mut rest = idx;
                     for _ in 0..self.tuple {
-                        self.out[rest % sp] += *n as u64;
+                        self.out[rest % sp] += *n;
                         rest /= sp;
                     }
                     *n = 0;
@@ -210,6 +224,15 @@ impl Hist {
     fn finish(mut self) -> Vec<u64> {
         self.flush();
         self.out
+    }
+}
+
+/// Adds the `u16` counters into their wide shadow and clears them (vectorisable).
+#[inline(always)]
+fn spill(narrow: &mut [u16], wide: &mut [u64]) {
+    for (w, n) in wide.iter_mut().zip(narrow.iter_mut()) {
+        *w += *n as u64;
+        *n = 0;
     }
 }
 
@@ -337,15 +360,17 @@ fn strided_blocks<C: Code>(
 ) -> Vec<u64> {
     let b = v.base as usize;
     let long = l + j - 1;
-    let mut lt = vec![0u32; b.pow(long as u32)];
-    let mut since = 0u64;
-    let flush = |lt: &mut Vec<u32>, out: &mut Vec<u64>| {
-        for (q, n) in lt.iter_mut().enumerate() {
+    // u16 counters (L1-resident), spilled into a wide shadow before they can wrap.
+    let mut lt = vec![0u16; b.pow(long as u32)];
+    let mut wide = vec![0u64; lt.len()];
+    let mut since = 0usize;
+    let flush = |wide: &mut Vec<u64>, out: &mut Vec<u64>| {
+        for (q, n) in wide.iter_mut().enumerate() {
             if *n > 0 {
                 for i in 0..j {
                     // L-window at offset i inside the long block.
                     let code = (q / b.pow((j - 1 - i) as u32)) % space;
-                    out[code] += *n as u64;
+                    out[code] += *n;
                 }
                 *n = 0;
             }
@@ -367,6 +392,10 @@ fn strided_blocks<C: Code>(
             let m = per_chunk.min(positions - start);
             // Long-window codes at every position of the chunk with a full long window.
             let full = m - (j - 1);
+            if since + full.div_ceil(j) >= u16::MAX as usize {
+                spill(&mut lt, &mut wide);
+                since = 0;
+            }
             let cs = &mut codes[..full];
             cs.fill(C::default());
             for d in 0..long {
@@ -375,11 +404,7 @@ fn strided_blocks<C: Code>(
             for &c in cs.iter().step_by(j) {
                 lt[c.idx()] += 1;
             }
-            since += (full as u64).div_ceil(j as u64);
-            if since >= (u32::MAX / 2) as u64 {
-                flush(&mut lt, &mut hist.out);
-                since = 0;
-            }
+            since += full.div_ceil(j);
             start += m;
         }
         // Remaining l-windows at positions groups·j .. nw.
@@ -399,7 +424,8 @@ fn strided_blocks<C: Code>(
             hist.add(&single);
         }
     }
-    flush(&mut lt, &mut hist.out);
+    spill(&mut lt, &mut wide);
+    flush(&mut wide, &mut hist.out);
     hist.finish()
 }
 
