@@ -52,12 +52,11 @@ fn chain_q_star(gamma: f64) -> [[f64; 2]; 3] {
     for _ in 0..10_000 {
         let v: Vec<f64> = q.iter().map(|r| r[0].max(r[1])).collect();
         let mut next = [[0.0; 2]; 3];
-        for s in 0..3 {
-            let mut env = Chain { state: s };
-            for a in 0..2 {
-                env.state = s;
+        for (s, row) in next.iter_mut().enumerate() {
+            for (a, value) in row.iter_mut().enumerate() {
+                let mut env = Chain { state: s };
                 let st = env.step(a);
-                next[s][a] = st.reward + gamma * v[st.state];
+                *value = st.reward + gamma * v[st.state];
             }
         }
         q = next;
