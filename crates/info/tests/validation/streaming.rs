@@ -70,3 +70,36 @@ fn end_run_separates_windows() {
     assert_eq!(c.count(0b01), 0);
     assert_eq!(a.block_entropy(2).unwrap(), 1.0);
 }
+
+/// Long inputs exercise the spills of the narrow counters of the fast kernel: compare with the
+/// accumulator and the local-value code paths, which count independently.
+#[test]
+fn long_series_kernel_matches_independent_paths() {
+    let (x, y) = crate::common::series_1e5();
+    let x4: Vec<u8> = x.iter().chain(&y).chain(&x).chain(&y).copied().collect();
+    let y4: Vec<u8> = x4.iter().rev().copied().collect();
+    let mut acc = info::BlockAccumulator::new(5, 4).unwrap();
+    acc.extend(&x4).unwrap();
+    for l in 1..=4 {
+        assert_eq!(
+            acc.block_counts(l).unwrap().nonzero(),
+            info::block_counts(&x4, l).unwrap().nonzero(),
+            "L={l}"
+        );
+    }
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-9 * b.abs().max(1e-3);
+    assert!(close(
+        acc.active_information(3).unwrap(),
+        info::active_information(&x4, 3).unwrap()
+    ));
+    let lmi = info::local_mutual_information(&x4, &y4).unwrap();
+    assert!(close(
+        lmi.iter().sum::<f64>() / lmi.len() as f64,
+        info::mutual_information(&x4, &y4).unwrap()
+    ));
+    let lte = info::local_transfer_entropy(&x4, &y4, 1).unwrap();
+    assert!(close(
+        lte.iter().sum::<f64>() / lte.len() as f64,
+        info::transfer_entropy(&x4, &y4, 1).unwrap()
+    ));
+}
