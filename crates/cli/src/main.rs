@@ -10,12 +10,12 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
-use entrobot_lab::config::ExperimentConfig;
+use entrobot_lab::config::{ExperimentConfig, learner_section};
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::measures::Measure;
 use entrobot_lab::output::{Invocation, write_reproduction};
 use entrobot_lab::tables;
-use entrobot_sim::{Policy, SensorState};
+use entrobot_sim::{LearnerKind, LearnerParams, Policy, SensorState};
 use serde_json::{Map, Value, json};
 
 /// entrobot: does learning imply a decrease in the entropy of behaviour?
@@ -51,9 +51,34 @@ struct ConfigFile {
 }
 
 #[derive(Args, Debug)]
+struct LearnerFlag {
+    /// The learner: paper, monte-carlo, q-learning or sarsa (its keys come from the
+    /// configuration's [learner] section; see `entrobot config --learner NAME`).
+    #[arg(long, value_name = "NAME", value_parser = parse_learner)]
+    learner: Option<LearnerKind>,
+}
+
+impl LearnerFlag {
+    fn apply(&self, config: &mut ExperimentConfig) {
+        if let Some(kind) = self.learner {
+            config.learner.kind = kind;
+        }
+    }
+}
+
+fn parse_learner(name: &str) -> Result<LearnerKind, String> {
+    LearnerKind::from_name(name).ok_or_else(|| {
+        let names: Vec<&str> = LearnerKind::ALL.iter().map(|k| k.name()).collect();
+        format!("unknown learner `{name}`: use one of {}", names.join(", "))
+    })
+}
+
+#[derive(Args, Debug)]
 struct ReproduceArgs {
     #[command(flatten)]
     config: ConfigFile,
+    #[command(flatten)]
+    learner: LearnerFlag,
     /// Master seed.
     #[arg(long)]
     seed: Option<u64>,
@@ -69,6 +94,8 @@ struct ReproduceArgs {
 struct LearnArgs {
     #[command(flatten)]
     config: ConfigFile,
+    #[command(flatten)]
+    learner: LearnerFlag,
     /// Master seed.
     #[arg(long)]
     seed: Option<u64>,
@@ -107,12 +134,17 @@ struct EvaluateArgs {
 struct ConfigArgs {
     #[command(flatten)]
     config: ConfigFile,
+    /// Print only this learner's [learner] section, every key with its default.
+    #[arg(long, value_name = "NAME", value_parser = parse_learner)]
+    learner: Option<LearnerKind>,
 }
 
 #[derive(Args, Debug)]
 struct BenchArgs {
     #[command(flatten)]
     config: ConfigFile,
+    #[command(flatten)]
+    learner: LearnerFlag,
     /// Moves per measurement.
     #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     moves: u64,
@@ -171,7 +203,11 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
         Command::Learn(a) => cmd_learn(a, out),
         Command::Evaluate(a) => cmd_evaluate(a, out),
         Command::Config(a) => {
-            write!(out, "{}", load(&a.config, |_| {})?.to_commented_toml())?;
+            let text = match a.learner {
+                Some(kind) => learner_section(&LearnerParams::of_kind(kind)),
+                None => load(&a.config, |_| {})?.to_commented_toml(),
+            };
+            write!(out, "{text}")?;
             Ok(())
         }
         Command::Bench(a) => cmd_bench(a, out),
@@ -186,6 +222,7 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
         if let Some(r) = a.runs {
             c.evaluation.runs = r;
         }
+        a.learner.apply(c);
     })?;
     check_out_dir(&a.out)?;
     let rep = reproduce(&config, 0);
@@ -234,6 +271,7 @@ fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
         if let Some(m) = a.moves {
             c.learning.moves = m;
         }
+        a.learner.apply(c);
     })?;
     let trial = learning_trial(&config, 0);
     let history = &trial.history;
@@ -353,7 +391,7 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
 }
 
 fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
-    let config = load(&a.config, |_| {})?;
+    let config = load(&a.config, |c| a.learner.apply(c))?;
     let learned = learning_trial(&config, 0).history.last().policy.clone();
     let random = Policy::random(SensorState::COUNT);
     let rate = |policy: &Policy| {
@@ -365,6 +403,11 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
     };
     let random_rate = rate(&random);
     let learned_rate = rate(&learned);
+    // A learning trial of the configured learner, as long as the measurement.
+    entrobot_lab::bench::learning_loop(&config, a.moves / 20 + 1);
+    let t = Instant::now();
+    let policies = entrobot_lab::bench::learning_loop(&config, a.moves);
+    let learning_rate = a.moves as f64 / t.elapsed().as_secs_f64();
     if a.json {
         writeln!(
             out,
@@ -372,6 +415,8 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
             serde_json::to_string_pretty(&json!({
                 "random_moves_per_s": random_rate,
                 "learned_moves_per_s": learned_rate,
+                "learner": config.learner.kind.name(),
+                "learning_moves_per_s": learning_rate,
             }))?
         )?;
     } else {
@@ -390,6 +435,13 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
             "  learned policy: {:>8.1} M moves/s   ({})",
             learned_rate / 1e6,
             learned.robot_spec()
+        )?;
+        writeln!(
+            out,
+            "learning trial of {} moves, learner {}: {:>8.1} M moves/s ({policies} policies)",
+            a.moves,
+            config.learner.kind.name(),
+            learning_rate / 1e6
         )?;
     }
     Ok(())

@@ -7,6 +7,11 @@ use std::hint::black_box;
 use entrobot_sim::Policy;
 
 use crate::config::ExperimentConfig;
+use entrobot_sim::{
+    AnyLearner, Environment, LearningParams, StreamKind, StreamPath, drive_learning_trial, stream,
+    stream_seed,
+};
+
 use crate::experiment::{evaluation_run, world};
 
 /// Runs `policy` frozen for at least `moves` moves in runs of `config.evaluation.moves`
@@ -21,4 +26,33 @@ pub fn evaluation_loop(config: &ExperimentConfig, policy: &Policy, moves: u64) -
         evaluation_run(config, &mut world, policy, 0, 0, run, |s| total += s.reward);
     }
     (runs * per_run, black_box(total))
+}
+
+/// Runs one learning trial of `moves` moves with `config`'s learner (trial 0's streams),
+/// keeping no per-move record; returns the number of policies it went through.
+pub fn learning_loop(config: &ExperimentConfig, moves: u64) -> usize {
+    let mut world = world(config);
+    let learning = LearningParams {
+        moves,
+        ..config.learning.clone()
+    };
+    let mut learner = AnyLearner::new(
+        world.n_states(),
+        world.n_actions(),
+        &config.learner,
+        &learning,
+    );
+    let path = StreamPath::Learning { trial: 0 };
+    let mut agent = stream(config.seed, StreamKind::Agent, path);
+    let (history, _) = drive_learning_trial(
+        &mut world,
+        &mut learner,
+        &learning,
+        stream_seed(config.seed, StreamKind::World, path),
+        &mut agent,
+        |s| {
+            black_box(s.reward);
+        },
+    );
+    history.records.len()
 }

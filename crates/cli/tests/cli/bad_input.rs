@@ -83,9 +83,21 @@ fn bad_configurations_are_refused_with_the_key() {
     refused(&r, Some(&format!("{q}gamma = -0.1\n")), "learner.gamma");
     refused(&r, Some(&format!("{q}gamma = 1.01\n")), "learner.gamma");
     refused(&r, Some(&format!("{q}epsilon = 2.0\n")), "learner.epsilon");
-    refused(&r, Some(&format!("{q}epsilon_decay = 0.0\n")), "learner.epsilon_decay");
-    refused(&r, Some(&format!("{q}update = \"on-reward\"\n")), "learner.update");
-    refused(&r, Some("[learner]\nkind = \"monte-carlo\"\nreturns = \"all\"\n"), "learner.returns");
+    refused(
+        &r,
+        Some(&format!("{q}epsilon_decay = 0.0\n")),
+        "learner.epsilon_decay",
+    );
+    refused(
+        &r,
+        Some(&format!("{q}update = \"on-reward\"\n")),
+        "learner.update",
+    );
+    refused(
+        &r,
+        Some("[learner]\nkind = \"monte-carlo\"\nreturns = \"all\"\n"),
+        "learner.returns",
+    );
     refused(
         &r,
         Some("[world]\nforward_stop = \"middle\"\n"),

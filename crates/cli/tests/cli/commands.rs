@@ -111,8 +111,17 @@ fn config_prints_a_file_that_reads_back() {
 
 #[test]
 fn bench_json_shape() {
-    let v = json(&["bench", "--moves", "20000", "--json"]);
+    let v = json(&[
+        "bench",
+        "--moves",
+        "20000",
+        "--json",
+        "--learner",
+        "q-learning",
+    ]);
     assert!(v["random_moves_per_s"].as_f64().unwrap() > 0.0);
+    assert_eq!(v["learner"], "q-learning");
+    assert!(v["learning_moves_per_s"].as_f64().unwrap() > 0.0);
     assert!(v["learned_moves_per_s"].as_f64().unwrap() > 0.0);
 }
 
@@ -122,4 +131,66 @@ fn every_command_has_help() {
         entrobot().args([cmd, "--help"]).assert().success();
     }
     entrobot().arg("--help").assert().success();
+}
+
+#[test]
+fn every_learner_runs_from_the_command_line() {
+    for name in ["paper", "monte-carlo", "q-learning", "sarsa"] {
+        let v = json(&["learn", "--learner", name, "--moves", "300", "--json"]);
+        let total: u64 = v["policies"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p["moves"].as_u64().unwrap())
+            .sum();
+        assert_eq!(total, 300, "{name}");
+        let section = ok(&["config", "--learner", name]);
+        assert!(
+            section.starts_with("[learner]") && section.contains(name),
+            "{section}"
+        );
+    }
+    let q = ok(&["config", "--learner", "q-learning"]);
+    for key in ["alpha = 0.1", "gamma = 0.9", "epsilon", "initial_value"] {
+        assert!(q.contains(key), "{key} missing: {q}");
+    }
+    // The section reads back as a configuration.
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("q.toml");
+    std::fs::write(&path, &q).unwrap();
+    let v = json(&[
+        "learn",
+        "--config",
+        path.to_str().unwrap(),
+        "--moves",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(v["moves"], 100);
+    entrobot()
+        .args(["learn", "--learner", "dqn"])
+        .assert()
+        .code(2);
+}
+
+#[test]
+fn the_manifest_records_the_learner_with_every_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("q");
+    ok(&[
+        "reproduce",
+        "--learner",
+        "sarsa",
+        "--runs",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let l = &m["config"]["learner"];
+    assert_eq!(l["kind"], "sarsa");
+    assert_eq!(l["alpha"], 0.1);
+    assert_eq!(l["gamma"], 0.9);
+    assert_eq!(l["exploration"], "paper");
 }
