@@ -1,0 +1,81 @@
+//! # entrobot-report
+//!
+//! Figures, an HTML report and a replay viewer, made from a results directory that the lab
+//! wrote (`entrobot reproduce --out DIR`).
+//!
+//! What it is for: reading the directory's CSV and JSON files ([`data::Results`]), drawing the
+//! paper's Figures 2–6 as SVG ([`figures`]), laying out a self-contained `report.html`
+//! ([`html`]) and a self-contained `replay.html` that animates a recorded trajectory
+//! ([`replay`]). [`render`] returns every file's bytes; the caller writes them (the command
+//! line stages them atomically).
+//!
+//! What it is **not** for: it runs no simulation and recomputes no measure or finding — every
+//! number it shows is read from the directory, so the report always agrees with the files. It
+//! writes no files itself.
+#![deny(missing_docs)]
+
+pub mod data;
+pub mod figures;
+pub mod html;
+pub mod replay;
+
+use std::path::PathBuf;
+
+pub use data::{ReadError, Results};
+pub use figures::{DrawError, Figure, SeriesInfo, SeriesKind};
+pub use replay::ReplaySource;
+
+/// A failure to make the report: an unreadable results directory or a figure that could not
+/// be drawn.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum ReportError {
+    /// A file of the results directory is missing or malformed.
+    #[error(transparent)]
+    Read(#[from] ReadError),
+    /// A figure could not be drawn.
+    #[error(transparent)]
+    Draw(#[from] DrawError),
+    /// The replay asked for a policy with no recorded trajectory.
+    #[error("{0}")]
+    Replay(String),
+}
+
+/// The files derived from a results directory, as paths relative to it and their bytes.
+#[derive(Debug, Clone)]
+pub struct Rendered {
+    /// `figures/*.svg`, `report.html` and `replay.html` (of the learning trial).
+    pub files: Vec<(PathBuf, Vec<u8>)>,
+    /// The figures, with what they plot.
+    pub figures: Vec<Figure>,
+}
+
+/// Reads the results directory `dir` and renders every figure, `report.html` and the replay
+/// of the learning trial.
+pub fn render(dir: &std::path::Path) -> Result<Rendered, ReportError> {
+    let results = Results::read(dir)?;
+    render_results(&results)
+}
+
+/// Renders every figure, `report.html` and the learning trial's `replay.html` from results
+/// already read.
+pub fn render_results(results: &Results) -> Result<Rendered, ReportError> {
+    let figures = figures::all_figures(results)?;
+    let mut files: Vec<(PathBuf, Vec<u8>)> = figures
+        .iter()
+        .map(|f| {
+            (
+                PathBuf::from("figures").join(f.file),
+                f.svg.clone().into_bytes(),
+            )
+        })
+        .collect();
+    files.push((
+        PathBuf::from("report.html"),
+        html::report_html(results, &figures).into_bytes(),
+    ));
+    files.push((
+        PathBuf::from("replay.html"),
+        replay::replay_html(results, ReplaySource::Learning)?.into_bytes(),
+    ));
+    Ok(Rendered { files, figures })
+}

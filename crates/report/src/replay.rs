@@ -1,0 +1,190 @@
+//! `replay.html`: one self-contained page that animates a recorded trajectory (the learning
+//! trial from `learning.csv`, or the first evaluation run of a policy from
+//! `trajectories.csv`) on a canvas, to scale, with play/pause, stepping, speed, a scrub bar
+//! and keyboard shortcuts.
+//!
+//! The trajectory is embedded compactly: per move, the pose quantised (x, y to 0.01 cm,
+//! heading to 0.001 rad), delta-encoded, the state, action and explore flag in one byte, the
+//! cumulative reward quantised to 0.001 points and delta-encoded, and the policy number
+//! delta-encoded — all as zigzag LEB128 varints, base64. A trajectory of 100 000 moves takes
+//! about 1–2 MB.
+
+use entrobot_sim::SensorState;
+use serde_json::json;
+
+use crate::ReportError;
+use crate::data::{ACTION_LETTERS, Move, Results};
+use crate::html::esc;
+
+/// Which recorded trajectory to replay.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReplaySource {
+    /// The learning trial (`learning.csv`), with the policy in effect at each move.
+    Learning,
+    /// The first evaluation run of policy `K` (`trajectories.csv`).
+    Policy(u32),
+}
+
+const TEMPLATE: &str = include_str!("replay_template.html");
+
+/// Quantisation of the embedded data: units per cm, per radian, per point.
+pub const XY_SCALE: f64 = 100.0;
+/// Units per radian of the embedded heading.
+pub const HEADING_SCALE: f64 = 1000.0;
+/// Units per point of the embedded cumulative reward.
+pub const REWARD_SCALE: f64 = 1000.0;
+
+fn zigzag(v: i64) -> u64 {
+    ((v << 1) ^ (v >> 63)) as u64
+}
+
+fn varint(out: &mut Vec<u8>, mut v: u64) {
+    while v >= 0x80 {
+        out.push((v as u8 & 0x7f) | 0x80);
+        v >>= 7;
+    }
+    out.push(v as u8);
+}
+
+/// Standard base64 (RFC 4648, with padding).
+pub fn base64(bytes: &[u8]) -> String {
+    const T: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut s = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
+        let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
+        s.push(T[(n >> 18) as usize & 63] as char);
+        s.push(T[(n >> 12) as usize & 63] as char);
+        s.push(if c.len() > 1 {
+            T[(n >> 6) as usize & 63] as char
+        } else {
+            '='
+        });
+        s.push(if c.len() > 2 {
+            T[n as usize & 63] as char
+        } else {
+            '='
+        });
+    }
+    s
+}
+
+/// Encodes moves as described in the module documentation.
+pub fn encode_moves(moves: &[Move]) -> Vec<u8> {
+    let mut out = Vec::with_capacity(moves.len() * 9);
+    let (mut px, mut py, mut ph, mut pc, mut pp) = (0i64, 0i64, 0i64, 0i64, 0i64);
+    let mut cum = 0f64;
+    for m in moves {
+        cum += m.reward;
+        let x = (m.x * XY_SCALE).round() as i64;
+        let y = (m.y * XY_SCALE).round() as i64;
+        let h = (m.heading * HEADING_SCALE).round() as i64;
+        let c = (cum * REWARD_SCALE).round() as i64;
+        let p = m.policy as i64;
+        varint(&mut out, zigzag(x - px));
+        varint(&mut out, zigzag(y - py));
+        varint(&mut out, zigzag(h - ph));
+        varint(
+            &mut out,
+            (m.state as u64) | (m.action as u64) << 4 | (m.explore as u64) << 7,
+        );
+        varint(&mut out, zigzag(c - pc));
+        varint(&mut out, zigzag(p - pp));
+        (px, py, ph, pc, pp) = (x, y, h, c, p);
+    }
+    out
+}
+
+/// The replay page of `source`.
+pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportError> {
+    let m = &r.manifest;
+    let (moves, title, kind) = match source {
+        ReplaySource::Learning => (
+            r.learning.as_slice(),
+            format!(
+                "Learning trial (seed {}, {} moves, {} policies)",
+                m.seed,
+                r.learning.len(),
+                r.policies.len()
+            ),
+            "learning",
+        ),
+        ReplaySource::Policy(k) => {
+            let t = r.trajectory(k).ok_or_else(|| {
+                let known: Vec<String> =
+                    r.trajectories.iter().map(|(p, _)| p.to_string()).collect();
+                ReportError::Replay(format!(
+                    "--policy {k}: no such policy in {} (policies {})",
+                    r.dir.join("trajectories.csv").display(),
+                    known.join(", ")
+                ))
+            })?;
+            (
+                t,
+                format!(
+                    "Policy {k}: first frozen evaluation run (seed {}, {} moves)",
+                    m.seed,
+                    t.len()
+                ),
+                "policy",
+            )
+        }
+    };
+    let mut seen = [false; 16];
+    for s in r.learning.iter().chain(moves) {
+        seen[s.state as usize] = true;
+    }
+    let table_states: Vec<usize> = (0..16).filter(|&s| seen[s]).collect();
+    let meta = json!({
+        "title": title,
+        "kind": kind,
+        "n": moves.len(),
+        "first_t": moves.first().map_or(0, |m| m.t),
+        "arena": [m.world.arena_width, m.world.arena_height],
+        "robot": m.world.robot_width,
+        "inset": m.world.sensor_inset,
+        "states": SensorState::all().map(|s| s.name()).collect::<Vec<_>>(),
+        "actions": ACTION_LETTERS,
+        "table_states": table_states,
+        "policies": r.policies.iter().map(|p| json!({
+            "number": p.number, "first_move": p.first_move, "T": p.moves, "actions": p.actions,
+        })).collect::<Vec<_>>(),
+        "scale": {"xy": XY_SCALE, "heading": HEADING_SCALE, "reward": REWARD_SCALE},
+    });
+    let meta = serde_json::to_string(&meta)
+        .expect("meta serialises")
+        .replace("</", "<\\/");
+    let data = base64(&encode_moves(moves));
+    Ok(TEMPLATE
+        .replacen("{{TITLE}}", &esc(&title), 2)
+        .replacen("{{META}}", &meta, 1)
+        .replacen("{{DATA}}", &data, 1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_matches_rfc4648_vectors() {
+        for (i, o) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(i.as_bytes()), o);
+        }
+    }
+
+    #[test]
+    fn varints_and_zigzag() {
+        let mut v = Vec::new();
+        varint(&mut v, zigzag(-1));
+        varint(&mut v, zigzag(300));
+        assert_eq!(v, vec![1, 0xd8, 0x04]);
+    }
+}
