@@ -8,7 +8,9 @@
 # symbol, times PyInform in Python on the int32 array and entrobot-info through the release
 # example crates/info/examples/compare.rs on the same bytes (y[t] = min(x[t], x[t-1]) on both
 # sides, computed outside the timings), and prints per figure: PyInform ms, entrobot ms, ratio,
-# and both values. Medians over REPS runs after one warm-up.
+# and both values. Medians over REPS runs after one warm-up, of the thread's CPU time on both
+# sides (Python's time.thread_time, the example's /proc/thread-self/schedstat), so that other
+# load on a shared machine does not skew the ratio; wall-clock medians are printed too.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N="${1:-10000000}"
@@ -32,7 +34,7 @@ x.astype(numpy.uint8).tofile(path)
 PY
 
 cargo build --release -q -p entrobot-info --example compare
-"$TARGET/release/examples/compare" "$X" "$REPS" > "$DATA/entrobot.tsv"
+"$TARGET/release/examples/compare" "$X" "$REPS" > "$DATA/entrobot.tsv" 2> "$DATA/entrobot-wall.txt"
 
 "$VENV/bin/python" - "$X" "$REPS" "$DATA/entrobot.tsv" <<'PY'
 import sys, time, numpy
@@ -43,14 +45,18 @@ x = numpy.fromfile(path, dtype=numpy.uint8).astype(numpy.int32)
 y = x.copy()
 y[1:] = numpy.minimum(x[1:], x[:-1])
 
-def median_ms(f):
+wall_ms = {}
+def median_ms(f, name):
     out = f()  # warm-up
-    times = []
+    times, walls = [], []
     for _ in range(reps):
-        t = time.perf_counter()
+        c, t = time.thread_time(), time.perf_counter()
         out = f()
-        times.append((time.perf_counter() - t) * 1e3)
+        times.append((time.thread_time() - c) * 1e3)
+        walls.append((time.perf_counter() - t) * 1e3)
     times.sort()
+    walls.sort()
+    wall_ms[name] = walls[len(walls) // 2]
     return times[len(times) // 2], out
 
 figures = [
@@ -69,7 +75,7 @@ print(f"n = {len(x)}, medians of {reps} runs")
 print(f"{'figure':<14} {'PyInform ms':>12} {'entrobot ms':>12} {'ratio':>7}  values (PyInform | entrobot)")
 worst = 0.0
 for name, f in figures:
-    ms, val = median_ms(f)
+    ms, val = median_ms(f, name)
     vals = val if isinstance(val, list) else [val]
     oms, ovals = ours[name]
     diff = max(abs(a - b) / max(abs(a), 1e-300) if a != 0 else abs(b) for a, b in zip(vals, ovals))
@@ -77,4 +83,7 @@ for name, f in figures:
     fmt = lambda vs: ",".join(f"{v:.12g}" for v in vs)
     print(f"{name:<14} {ms:>12.2f} {oms:>12.2f} {ms / oms:>6.1f}x  {fmt(vals)} | {fmt(ovals)}  (max rel diff {diff:.1e})")
 print(f"largest relative difference of values: {worst:.1e}")
+print("PyInform wall-clock medians (ms): " + ", ".join(f"{k} {v:.2f}" for k, v in wall_ms.items()))
 PY
+echo "entrobot wall-clock (per figure, in order):"
+cat "$DATA/entrobot-wall.txt"
