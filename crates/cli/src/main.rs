@@ -10,6 +10,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
+use entrobot_info::Estimator;
+use entrobot_lab::analysis;
 use entrobot_lab::config::{ExperimentConfig, learner_section};
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::measures::Measure;
@@ -41,6 +43,8 @@ enum Command {
     Config(ConfigArgs),
     /// Measure simulated moves per second on one thread.
     Bench(BenchArgs),
+    /// Information measures of the discrete columns of a CSV or TSV file.
+    Analyze(AnalyzeArgs),
 }
 
 #[derive(Args, Debug)]
@@ -153,6 +157,137 @@ struct BenchArgs {
     json: bool,
 }
 
+#[derive(Args, Debug)]
+struct AnalyzeArgs {
+    /// A CSV or TSV file of discrete observations: one column per variable, labels of any
+    /// kind (entrobot's learning.csv, or data from elsewhere).
+    file: PathBuf,
+    /// A column to analyse (repeat for several); default: every column of labels.
+    #[arg(long = "column", value_name = "NAME")]
+    columns: Vec<String>,
+    /// A column naming the run of each row: the runs form an ensemble (counts pool over runs,
+    /// windows never cross from one run into the next).
+    #[arg(long, value_name = "NAME")]
+    run_column: Option<String>,
+    /// Block lengths of the block entropies: `1..L` (or just `L`).
+    #[arg(long, value_name = "1..L", default_value = "1..4", value_parser = parse_block)]
+    block: usize,
+    /// History k of the entropy rate, active information, excess entropy and transfer
+    /// entropy.
+    #[arg(long, value_name = "K", default_value_t = 1,
+          value_parser = clap::value_parser!(u64).range(1..64))]
+    history: u64,
+    /// Entropy estimators to report: plugin, miller-madow, jackknife, chao-shen,
+    /// grassberger, grassberger1988, zhang, shrinkage, nsb (comma-separated or repeated;
+    /// default: all).
+    #[arg(long, value_name = "NAME", value_delimiter = ',', value_parser = parse_estimator)]
+    estimator: Vec<Estimator>,
+    /// Print JSON instead of text.
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_block(s: &str) -> Result<usize, String> {
+    let upper = s.strip_prefix("1..").unwrap_or(s);
+    match upper.parse::<usize>() {
+        Ok(l) if (1..=32).contains(&l) => Ok(l),
+        _ => Err(format!("`{s}` is not 1..L with L from 1 to 32")),
+    }
+}
+
+fn parse_estimator(s: &str) -> Result<Estimator, String> {
+    analysis::parse_estimator(s).ok_or_else(|| {
+        let names: Vec<&str> = Estimator::ALL
+            .iter()
+            .map(|&e| analysis::estimator_name(e))
+            .collect();
+        format!("unknown estimator `{s}`: use one of {}", names.join(", "))
+    })
+}
+
+fn cmd_analyze(a: AnalyzeArgs, out: &mut dyn Write) -> Result<()> {
+    let opts = analysis::AnalysisOptions {
+        columns: a.columns,
+        run_column: a.run_column,
+        max_block: a.block,
+        history: a.history as usize,
+        estimators: a.estimator,
+    };
+    let r = analysis::analyze_file(&a.file, &opts)?;
+    if a.json {
+        let columns: Map<String, Value> = r
+            .columns
+            .iter()
+            .map(|(name, c)| {
+                (
+                    name.clone(),
+                    json!({
+                        "alphabet": c.alphabet,
+                        "entropy": c.entropy,
+                        "block_entropy": c.block_entropy,
+                        "entropy_rate": c.entropy_rate,
+                        "active_information": c.active_information,
+                        "excess_entropy": c.excess_entropy,
+                    }),
+                )
+            })
+            .collect();
+        let doc = json!({
+            "file": a.file.display().to_string(),
+            "rows": r.rows,
+            "runs": r.runs,
+            "history": r.history,
+            "columns": columns,
+            "pairs": r.pairs,
+            "skipped": r.skipped,
+        });
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+        return Ok(());
+    }
+    writeln!(
+        out,
+        "{}: {} rows, {} run(s); history k = {}; every value in bits",
+        a.file.display(),
+        r.rows,
+        r.runs,
+        r.history
+    )?;
+    if !r.skipped.is_empty() {
+        writeln!(out, "skipped (continuous): {}", r.skipped.join(", "))?;
+    }
+    for name in &r.order {
+        let c = &r.columns[name];
+        writeln!(out, "\n{name} ({} labels)", c.alphabet)?;
+        let est: Vec<String> = c
+            .entropy
+            .iter()
+            .map(|(k, v)| format!("{k} {v:.4}"))
+            .collect();
+        writeln!(out, "  H            {}", est.join(", "))?;
+        let blocks: Vec<String> = c.block_entropy.iter().map(|v| format!("{v:.4}")).collect();
+        writeln!(
+            out,
+            "  H(1..{})      {}",
+            c.block_entropy.len(),
+            blocks.join(" ")
+        )?;
+        writeln!(out, "  entropy rate {:.4}", c.entropy_rate)?;
+        writeln!(out, "  active info  {:.4}", c.active_information)?;
+        writeln!(out, "  excess       {:.4}", c.excess_entropy)?;
+    }
+    if !r.pairs.is_empty() {
+        writeln!(out, "\npair        I(a;b)   H(b|a)   TE(a->b)")?;
+        for (name, p) in &r.pairs {
+            writeln!(
+                out,
+                "{name:<11} {:.4}   {:.4}   {:.4}",
+                p.mutual_information, p.conditional_entropy, p.transfer_entropy
+            )?;
+        }
+    }
+    Ok(())
+}
+
 /// Reads the configuration (file or defaults), applies `overrides`, validates.
 fn load(
     file: &ConfigFile,
@@ -211,6 +346,7 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
             Ok(())
         }
         Command::Bench(a) => cmd_bench(a, out),
+        Command::Analyze(a) => cmd_analyze(a, out),
     }
 }
 

@@ -16,6 +16,7 @@
 //! files whatever the thread count.
 #![deny(missing_docs)]
 
+pub mod analysis;
 pub mod bench;
 pub mod config;
 pub mod experiment;

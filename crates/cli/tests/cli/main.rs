@@ -1,5 +1,6 @@
 //! End-to-end tests of the `entrobot` binary.
 
+mod analyze;
 mod bad_input;
 mod commands;
 mod reproduce;
