@@ -8,9 +8,8 @@
 # symbol, times PyInform in Python on the int32 array and entrobot-info through the release
 # example crates/info/examples/compare.rs on the same bytes (y[t] = min(x[t], x[t-1]) on both
 # sides, computed outside the timings), and prints per figure: PyInform ms, entrobot ms, ratio,
-# and both values. Medians over REPS runs after one warm-up, of the thread's CPU time on both
-# sides (Python's time.thread_time, the example's /proc/thread-self/schedstat), so that other
-# load on a shared machine does not skew the ratio; wall-clock medians are printed too.
+# and both values. Wall-clock medians over REPS runs after one warm-up (minima printed too: on
+# a shared machine they are the steadier figure).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N="${1:-10000000}"
@@ -45,18 +44,16 @@ x = numpy.fromfile(path, dtype=numpy.uint8).astype(numpy.int32)
 y = x.copy()
 y[1:] = numpy.minimum(x[1:], x[:-1])
 
-wall_ms = {}
+min_ms = {}
 def median_ms(f, name):
     out = f()  # warm-up
-    times, walls = [], []
+    times = []
     for _ in range(reps):
-        c, t = time.thread_time(), time.perf_counter()
+        t = time.perf_counter()
         out = f()
-        times.append((time.thread_time() - c) * 1e3)
-        walls.append((time.perf_counter() - t) * 1e3)
+        times.append((time.perf_counter() - t) * 1e3)
     times.sort()
-    walls.sort()
-    wall_ms[name] = walls[len(walls) // 2]
+    min_ms[name] = times[0]
     return times[len(times) // 2], out
 
 figures = [
@@ -83,7 +80,7 @@ for name, f in figures:
     fmt = lambda vs: ",".join(f"{v:.12g}" for v in vs)
     print(f"{name:<14} {ms:>12.2f} {oms:>12.2f} {ms / oms:>6.1f}x  {fmt(vals)} | {fmt(ovals)}  (max rel diff {diff:.1e})")
 print(f"largest relative difference of values: {worst:.1e}")
-print("PyInform wall-clock medians (ms): " + ", ".join(f"{k} {v:.2f}" for k, v in wall_ms.items()))
+print("PyInform minima (ms): " + ", ".join(f"{k} {v:.2f}" for k, v in min_ms.items()))
 PY
-echo "entrobot wall-clock (per figure, in order):"
+echo "entrobot minimum and median (per figure, in order):"
 cat "$DATA/entrobot-wall.txt"

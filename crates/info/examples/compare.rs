@@ -3,45 +3,29 @@
 //! Usage: `cargo run --release -p entrobot-info --example compare -- X.u8 [REPS]`
 //! (`X.u8`: one symbol per byte). `y[0] = x[0]`, `y[t] = min(x[t], x[t−1])` is derived here.
 //! Prints one line per figure: `name<TAB>median_ms<TAB>value(s)`; values use 17 significant
-//! digits, block entropies are comma separated. Times are the thread's **CPU time** (from
-//! `/proc/thread-self/schedstat`, nanoseconds on CPU; wall time where that file is missing), so
-//! that other processes on a shared machine do not inflate them; the wall-clock minimum and
-//! median go to stderr.
+//! digits, block entropies are comma separated. Times are wall-clock medians after one warm-up;
+//! the minimum and median also go to stderr (on a shared machine the minimum is the steadier
+//! figure).
 
 use std::time::Instant;
 
 use entrobot_info as info;
 
-/// Nanoseconds this thread has spent on a CPU, if the kernel tells.
-fn cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
-}
-
 fn median_ms<T>(reps: usize, mut f: impl FnMut() -> T) -> (f64, T) {
     let mut wall = Vec::with_capacity(reps);
-    let mut cpu = Vec::with_capacity(reps);
     let mut out = f(); // warm-up
     for _ in 0..reps {
-        let c0 = cpu_ns();
         let t = Instant::now();
         out = f();
-        let w = t.elapsed().as_secs_f64() * 1e3;
-        wall.push(w);
-        cpu.push(match (c0, cpu_ns()) {
-            (Some(a), Some(b)) => (b - a) as f64 / 1e6,
-            _ => w,
-        });
+        wall.push(t.elapsed().as_secs_f64() * 1e3);
     }
     wall.sort_by(f64::total_cmp);
-    cpu.sort_by(f64::total_cmp);
     eprintln!(
-        "  wall min {:.3} ms, median {:.3} ms; cpu median {:.3} ms",
+        "  wall min {:.3} ms, median {:.3} ms",
         wall[0],
-        wall[reps / 2],
-        cpu[reps / 2]
+        wall[reps / 2]
     );
-    (cpu[reps / 2], out)
+    (wall[reps / 2], out)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
