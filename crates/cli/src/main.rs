@@ -92,6 +92,10 @@ struct ReproduceArgs {
     /// Output directory.
     #[arg(long, value_name = "DIR", default_value = "results")]
     out: PathBuf,
+    /// Also print the measures beyond the paper's: Miller–Madow entropies, H(A|S), I(S;A),
+    /// block entropies and the action sequence's entropy rate and excess entropy.
+    #[arg(long)]
+    wide: bool,
 }
 
 #[derive(Args, Debug)]
@@ -380,6 +384,13 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
         config.evaluation.runs, config.evaluation.moves
     )?;
     writeln!(out, "{}\n", tables::measures_table(&rep))?;
+    if a.wide {
+        writeln!(
+            out,
+            "Measures beyond the paper (means over runs, bits; intervals in summary.csv)\n"
+        )?;
+        writeln!(out, "{}", tables::sequence_tables(&rep))?;
+    }
     writeln!(out, "Findings (SPEC §9)\n")?;
     write!(out, "{}", tables::findings_text(&rep.findings))?;
     let invocation = Invocation {

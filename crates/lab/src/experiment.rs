@@ -13,7 +13,9 @@ use rayon::prelude::*;
 
 use crate::config::ExperimentConfig;
 use crate::findings::{self, Finding, PolicyPoint};
-use crate::measures::{Measure, Prediction, RunCounts, RunMeasures, predict};
+use crate::measures::{
+    Measure, Prediction, RunCounts, RunMeasures, SequenceMeasure, SequenceMeasures, predict,
+};
 use crate::stats::Estimate;
 
 /// Runs learning trial `trial` of `config` (seeded from `(config.seed, trial)`). The
@@ -71,16 +73,19 @@ pub fn evaluation_run(
     );
 }
 
-/// Counts of one frozen run.
+/// Counts of one frozen run (keeping its sequences if `sequences`).
 pub fn evaluation_counts(
     config: &ExperimentConfig,
     world: &mut RobotWorld,
     policy: &Policy,
-    trial: u64,
-    number: u64,
-    run: u64,
+    (trial, number, run): (u64, u64, u64),
+    sequences: bool,
 ) -> RunCounts {
-    let mut counts = RunCounts::default();
+    let mut counts = if sequences {
+        RunCounts::with_sequences(config.evaluation.moves as usize)
+    } else {
+        RunCounts::default()
+    };
     evaluation_run(config, world, policy, trial, number, run, |s| {
         counts.push(s.state, s.action, s.reward)
     });
@@ -92,6 +97,8 @@ pub fn evaluation_counts(
 pub struct PolicyEvaluation {
     /// The measures of every run, in run order.
     pub runs: Vec<RunMeasures>,
+    /// The sequence measures of every run, in run order (empty unless requested).
+    pub sequences: Vec<SequenceMeasures>,
     /// How often each state was met, pooled over all runs.
     pub state_counts: [u64; SensorState::COUNT],
 }
@@ -105,6 +112,12 @@ impl PolicyEvaluation {
     /// Every measure's estimate, indexed by [`Measure::index`].
     pub fn estimates(&self) -> [Estimate; Measure::COUNT] {
         Measure::ALL.map(|m| self.estimate(m))
+    }
+
+    /// Mean and spread of the sequence measure `m` over the runs (`None` if not computed).
+    pub fn sequence_estimate(&self, m: SequenceMeasure) -> Option<Estimate> {
+        let i = SequenceMeasure::ALL.iter().position(|&x| x == m)?;
+        (!self.sequences.is_empty()).then(|| Estimate::of(self.sequences.iter().map(|r| r.0[i])))
     }
 
     /// The first run's measures: the paper's single-run values.
@@ -121,6 +134,16 @@ pub fn evaluate_policies(
     trial: u64,
     policies: &[(u64, &Policy)],
 ) -> Vec<PolicyEvaluation> {
+    evaluate_policies_with(config, trial, policies, false)
+}
+
+/// [`evaluate_policies`], also computing every run's [`SequenceMeasures`] if `sequences`.
+pub fn evaluate_policies_with(
+    config: &ExperimentConfig,
+    trial: u64,
+    policies: &[(u64, &Policy)],
+    sequences: bool,
+) -> Vec<PolicyEvaluation> {
     let runs = config.evaluation.runs;
     let counts: Vec<RunCounts> = (0..policies.len() as u64 * runs)
         .into_par_iter()
@@ -128,7 +151,7 @@ pub fn evaluate_policies(
             || world(config),
             |w, i| {
                 let (number, policy) = policies[(i / runs) as usize];
-                evaluation_counts(config, w, policy, trial, number, i % runs)
+                evaluation_counts(config, w, policy, (trial, number, i % runs), sequences)
             },
         )
         .collect();
@@ -143,6 +166,10 @@ pub fn evaluate_policies(
             }
             PolicyEvaluation {
                 runs: chunk.iter().map(RunCounts::measures).collect(),
+                sequences: chunk
+                    .iter()
+                    .filter_map(RunCounts::sequence_measures)
+                    .collect(),
                 state_counts,
             }
         })
@@ -208,9 +235,9 @@ pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
     reproduce_with(config, trial, true)
 }
 
-/// [`reproduce`], recording each policy's first-run trajectory only if `trajectories` (a
-/// study needs none: its policies then have empty trajectories; every other result is the
-/// same).
+/// [`reproduce`], recording each policy's first-run trajectory and every run's sequence
+/// measures only if `trajectories` (a study needs neither: its policies then have empty
+/// trajectories and sequence measures; every other result is the same).
 pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool) -> Reproduction {
     let t0 = Instant::now();
     let learning = learning_trial(config, trial);
@@ -220,7 +247,7 @@ pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool)
         .iter()
         .map(|r| (r.number as u64, &r.policy))
         .collect();
-    let evaluations = evaluate_policies(config, trial, &inputs);
+    let evaluations = evaluate_policies_with(config, trial, &inputs, trajectories);
     let policies: Vec<EvaluatedPolicy> = records
         .iter()
         .zip(evaluations)

@@ -29,5 +29,7 @@ pub mod tables;
 pub use config::{ConfigError, EvaluationParams, ExperimentConfig};
 pub use experiment::{Reproduction, reproduce};
 pub use findings::{Finding, PolicyPoint};
-pub use measures::{Measure, RewardBinning, RunCounts, RunMeasures};
+pub use measures::{
+    Measure, RewardBinning, RunCounts, RunMeasures, SequenceMeasure, SequenceMeasures,
+};
 pub use stats::Estimate;

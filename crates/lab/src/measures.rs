@@ -120,7 +120,104 @@ impl RunMeasures {
     }
 }
 
-/// Counts of one run, filled move by move without allocation.
+/// A measure of the sequences of one run beyond the paper's (issue "information toolkit"):
+/// bias-corrected entropies, the dependence of action on state, block entropies and the
+/// action sequence's entropy rate and excess entropy. All in bits, from `entrobot-info`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SequenceMeasure {
+    /// Miller–Madow `H(S)` (`K` = states observed in the run).
+    HStateMillerMadow,
+    /// Miller–Madow `H(A)`.
+    HActionMillerMadow,
+    /// Miller–Madow `H(R0)`.
+    HR0MillerMadow,
+    /// Miller–Madow `H(R1)`.
+    HR1MillerMadow,
+    /// Miller–Madow `H(R2)`.
+    HR2MillerMadow,
+    /// `H(A | S)`: what the state leaves undecided about the action.
+    HActionGivenState,
+    /// `I(S; A)`.
+    IStateAction,
+    /// Block entropy `H(L)` of the action sequence, `L = 1..4`.
+    HActionBlock(u8),
+    /// Block entropy `H(L)` of the state sequence, `L = 1..4`.
+    HStateBlock(u8),
+    /// Entropy rate of the actions with history 1: `H(a_t | a_{t−1})`.
+    EntropyRateAction,
+    /// Excess entropy of the actions with history 1: `I(a_{t−1}; a_t)` over pairs.
+    ExcessEntropyAction,
+}
+
+/// The longest block of [`SequenceMeasure::HActionBlock`] and [`SequenceMeasure::HStateBlock`].
+pub const MAX_BLOCK: u8 = 4;
+
+impl SequenceMeasure {
+    /// The number of sequence measures.
+    pub const COUNT: usize = 7 + 2 * MAX_BLOCK as usize + 2;
+
+    /// Every sequence measure, in column order.
+    pub const ALL: [SequenceMeasure; SequenceMeasure::COUNT] = [
+        SequenceMeasure::HStateMillerMadow,
+        SequenceMeasure::HActionMillerMadow,
+        SequenceMeasure::HR0MillerMadow,
+        SequenceMeasure::HR1MillerMadow,
+        SequenceMeasure::HR2MillerMadow,
+        SequenceMeasure::HActionGivenState,
+        SequenceMeasure::IStateAction,
+        SequenceMeasure::HActionBlock(1),
+        SequenceMeasure::HActionBlock(2),
+        SequenceMeasure::HActionBlock(3),
+        SequenceMeasure::HActionBlock(4),
+        SequenceMeasure::HStateBlock(1),
+        SequenceMeasure::HStateBlock(2),
+        SequenceMeasure::HStateBlock(3),
+        SequenceMeasure::HStateBlock(4),
+        SequenceMeasure::EntropyRateAction,
+        SequenceMeasure::ExcessEntropyAction,
+    ];
+
+    /// The column key.
+    pub fn key(self) -> String {
+        match self {
+            SequenceMeasure::HStateMillerMadow => "H_state_miller_madow".into(),
+            SequenceMeasure::HActionMillerMadow => "H_action_miller_madow".into(),
+            SequenceMeasure::HR0MillerMadow => "H_R0_miller_madow".into(),
+            SequenceMeasure::HR1MillerMadow => "H_R1_miller_madow".into(),
+            SequenceMeasure::HR2MillerMadow => "H_R2_miller_madow".into(),
+            SequenceMeasure::HActionGivenState => "H_action_given_state".into(),
+            SequenceMeasure::IStateAction => "I_state_action".into(),
+            SequenceMeasure::HActionBlock(l) => format!("H{l}_action"),
+            SequenceMeasure::HStateBlock(l) => format!("H{l}_state"),
+            SequenceMeasure::EntropyRateAction => "entropy_rate_action_k1".into(),
+            SequenceMeasure::ExcessEntropyAction => "excess_entropy_action_k1".into(),
+        }
+    }
+
+    /// A short label for tables.
+    pub fn label(self) -> String {
+        match self {
+            SequenceMeasure::HStateMillerMadow => "H(S) MM".into(),
+            SequenceMeasure::HActionMillerMadow => "H(A) MM".into(),
+            SequenceMeasure::HR0MillerMadow => "H(R0) MM".into(),
+            SequenceMeasure::HR1MillerMadow => "H(R1) MM".into(),
+            SequenceMeasure::HR2MillerMadow => "H(R2) MM".into(),
+            SequenceMeasure::HActionGivenState => "H(A|S)".into(),
+            SequenceMeasure::IStateAction => "I(S;A)".into(),
+            SequenceMeasure::HActionBlock(l) => format!("H{l}(A)"),
+            SequenceMeasure::HStateBlock(l) => format!("H{l}(S)"),
+            SequenceMeasure::EntropyRateAction => "h(A) k=1".into(),
+            SequenceMeasure::ExcessEntropyAction => "E(A) k=1".into(),
+        }
+    }
+}
+
+/// The sequence measures of one run, in the order of [`SequenceMeasure::ALL`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SequenceMeasures(pub [f64; SequenceMeasure::COUNT]);
+
+/// Counts of one run, filled move by move; with [`RunCounts::with_sequences`] it also keeps
+/// the state and action sequences for the [`SequenceMeasures`].
 #[derive(Debug, Clone, Default)]
 pub struct RunCounts {
     states: [u64; SensorState::COUNT],
@@ -129,6 +226,7 @@ pub struct RunCounts {
     r1: [u64; 3],
     r2: [u64; 11],
     total_reward: f64,
+    sequences: Option<(Vec<u8>, Vec<u8>)>,
 }
 
 impl RunCounts {
@@ -141,6 +239,54 @@ impl RunCounts {
         self.r1[RewardBinning::R1.bin(reward)] += 1;
         self.r2[RewardBinning::R2.bin(reward)] += 1;
         self.total_reward += reward;
+        if let Some((s, a)) = &mut self.sequences {
+            s.push(state as u8);
+            a.push(action as u8);
+        }
+    }
+
+    /// Empty counts that also keep the sequences of up to `moves` moves (more grow them).
+    pub fn with_sequences(moves: usize) -> RunCounts {
+        RunCounts {
+            sequences: Some((Vec::with_capacity(moves), Vec::with_capacity(moves))),
+            ..RunCounts::default()
+        }
+    }
+
+    /// The sequence measures, if the sequences were kept and the run has at least two moves
+    /// (else `None`).
+    pub fn sequence_measures(&self) -> Option<SequenceMeasures> {
+        use entrobot_info as info;
+        let (states, actions) = self.sequences.as_ref()?;
+        if states.len() < 2 {
+            return None;
+        }
+        let mut out = [0.0; SequenceMeasure::COUNT];
+        let blocks = (MAX_BLOCK as usize).min(states.len());
+        let a_blocks = info::block_entropies(actions, blocks).ok()?;
+        let s_blocks = info::block_entropies(states, blocks).ok()?;
+        for (slot, m) in out.iter_mut().zip(SequenceMeasure::ALL) {
+            *slot = match m {
+                SequenceMeasure::HStateMillerMadow => info::miller_madow_entropy(&self.states),
+                SequenceMeasure::HActionMillerMadow => info::miller_madow_entropy(&self.actions),
+                SequenceMeasure::HR0MillerMadow => info::miller_madow_entropy(&self.r0),
+                SequenceMeasure::HR1MillerMadow => info::miller_madow_entropy(&self.r1),
+                SequenceMeasure::HR2MillerMadow => info::miller_madow_entropy(&self.r2),
+                SequenceMeasure::HActionGivenState => {
+                    info::conditional_entropy(actions, states).ok()?
+                }
+                SequenceMeasure::IStateAction => info::mutual_information(states, actions).ok()?,
+                SequenceMeasure::HActionBlock(l) => {
+                    a_blocks.get(l as usize - 1).copied().unwrap_or(f64::NAN)
+                }
+                SequenceMeasure::HStateBlock(l) => {
+                    s_blocks.get(l as usize - 1).copied().unwrap_or(f64::NAN)
+                }
+                SequenceMeasure::EntropyRateAction => info::entropy_rate(actions, 1).ok()?,
+                SequenceMeasure::ExcessEntropyAction => info::excess_entropy(actions, 1).ok()?,
+            };
+        }
+        Some(SequenceMeasures(out))
     }
 
     /// How often each state was the state before a move.
@@ -236,6 +382,34 @@ mod tests {
         let m = c.measures();
         // R2 now 0,1,2,9,10: five distinct bins.
         assert!((m.get(Measure::HR2) - 5f64.log2()).abs() < 1e-15);
+    }
+
+    #[test]
+    fn sequence_measures_by_hand() {
+        // Actions alternate F, L; states follow the action: S = A + 3.
+        let mut c = RunCounts::with_sequences(8);
+        for t in 0..8 {
+            let a = t % 2;
+            c.push(a + 3, a, 0.0);
+        }
+        let m = c.sequence_measures().unwrap().0;
+        let get =
+            |k: SequenceMeasure| m[SequenceMeasure::ALL.iter().position(|&x| x == k).unwrap()];
+        assert_eq!(get(SequenceMeasure::HActionGivenState), 0.0);
+        assert_eq!(get(SequenceMeasure::IStateAction), 1.0);
+        assert_eq!(get(SequenceMeasure::HActionBlock(1)), 1.0);
+        // Period 2: two distinct blocks of every length; the 5 windows of length 4 are
+        // FLFL ×3 and LFLF ×2.
+        let h = |p: f64| -(p * p.log2() + (1.0 - p) * (1.0 - p).log2());
+        assert!((get(SequenceMeasure::HActionBlock(4)) - h(0.6)).abs() < 1e-12);
+        assert_eq!(get(SequenceMeasure::EntropyRateAction), 0.0);
+        // I(a_{t−1}; a_t) over the 7 pairs (FL ×4, LF ×3): the past determines the next.
+        assert!((get(SequenceMeasure::ExcessEntropyAction) - h(4.0 / 7.0)).abs() < 1e-12);
+        // Miller–Madow: 1 + (2 − 1) / (2 · 8 · ln 2).
+        let mm = 1.0 + 1.0 / (16.0 * std::f64::consts::LN_2);
+        assert!((get(SequenceMeasure::HActionMillerMadow) - mm).abs() < 1e-15);
+        // Without sequences there are none.
+        assert!(RunCounts::default().sequence_measures().is_none());
     }
 
     #[test]

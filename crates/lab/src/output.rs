@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::config::ExperimentConfig;
 use crate::experiment::{Reproduction, Timings};
-use crate::measures::Measure;
+use crate::measures::{Measure, SequenceMeasure};
 
 /// A failure to write results.
 #[derive(Debug, thiserror::Error)]
@@ -97,6 +97,16 @@ impl Staged {
         Ok(())
     }
 
+    /// Stages `name` as a file the caller writes in a stream (for files too large to build
+    /// in memory): returns a handle to its temporary file, renamed into place by
+    /// [`Staged::commit`] like the others. Flush any buffer over it before committing.
+    pub fn stream(&mut self, name: &str) -> Result<std::fs::File, OutputError> {
+        let f = tempfile::NamedTempFile::new_in(&self.dir).map_err(self.io(name))?;
+        let handle = f.reopen().map_err(self.io(name))?;
+        self.files.push((f, self.dir.join(name)));
+        Ok(handle)
+    }
+
     /// Stages a CSV file built by `fill`.
     pub fn csv(
         &mut self,
@@ -144,6 +154,14 @@ impl Staged {
             let _ = std::fs::remove_dir(dir);
         }
     }
+}
+
+/// Whether every run of every policy has its sequence measures (a reproduction does, unless
+/// a run is shorter than two moves).
+fn has_sequences(rep: &Reproduction) -> bool {
+    rep.policies
+        .iter()
+        .all(|p| p.evaluation.sequences.len() == p.evaluation.runs.len())
 }
 
 fn opt(v: Option<f64>) -> String {
@@ -263,13 +281,20 @@ fn stage_reproduction(
     })?;
 
     st.csv("runs.csv", |w| {
+        let sequences = has_sequences(rep);
         let mut header = vec!["policy".to_string(), "run".into()];
         header.extend(Measure::ALL.iter().map(|m| m.key().to_string()));
+        if sequences {
+            header.extend(SequenceMeasure::ALL.iter().map(|m| m.key()));
+        }
         w.write_record(&header)?;
         for p in &rep.policies {
             for (i, r) in p.evaluation.runs.iter().enumerate() {
                 let mut row = vec![p.record.number.to_string(), i.to_string()];
                 row.extend(r.0.iter().map(f64::to_string));
+                if sequences {
+                    row.extend(p.evaluation.sequences[i].0.iter().map(f64::to_string));
+                }
                 w.write_record(&row)?;
             }
         }
@@ -286,6 +311,14 @@ fn stage_reproduction(
         for m in Measure::ALL {
             for suffix in ["first", "mean", "ci95"] {
                 header.push(format!("{}_{suffix}", m.key()));
+            }
+        }
+        let sequences = has_sequences(rep);
+        if sequences {
+            for m in SequenceMeasure::ALL {
+                for suffix in ["first", "mean", "ci95"] {
+                    header.push(format!("{}_{suffix}", m.key()));
+                }
             }
         }
         header.extend([
@@ -307,6 +340,17 @@ fn stage_reproduction(
                 row.push(p.evaluation.first().get(m).to_string());
                 row.push(e.mean.to_string());
                 row.push(opt(e.half_width()));
+            }
+            if sequences {
+                for (i, m) in SequenceMeasure::ALL.into_iter().enumerate() {
+                    let e = p
+                        .evaluation
+                        .sequence_estimate(m)
+                        .expect("sequences computed");
+                    row.push(p.evaluation.sequences[0].0[i].to_string());
+                    row.push(e.mean.to_string());
+                    row.push(opt(e.half_width()));
+                }
             }
             row.push(p.prediction.h_action.to_string());
             row.push(p.prediction.h_state.to_string());

@@ -6,7 +6,7 @@ use entrobot_sim::{PolicyHistory, SensorState};
 
 use crate::experiment::Reproduction;
 use crate::findings::Finding;
-use crate::measures::Measure;
+use crate::measures::{Measure, SequenceMeasure};
 use crate::stats::Estimate;
 
 fn table(width: u16) -> Table {
@@ -71,6 +71,34 @@ pub fn measures_table(rep: &Reproduction) -> String {
         t.add_row(row);
     }
     t.to_string()
+}
+
+/// The measures beyond the paper's (`reproduce --wide`): per policy the mean over runs of
+/// every [`SequenceMeasure`], in two tables that fit 100 columns (intervals are in
+/// `summary.csv`). Empty when the runs kept no sequences.
+pub fn sequence_tables(rep: &Reproduction) -> String {
+    let all = SequenceMeasure::ALL;
+    let halves = [&all[..7], &all[7..]];
+    let mut out = String::new();
+    for half in halves {
+        let mut t = table(100);
+        let mut header = vec!["policy".to_string()];
+        header.extend(half.iter().map(|m| m.label()));
+        t.set_header(header);
+        for p in &rep.policies {
+            let mut row = vec![p.record.number.to_string()];
+            for &m in half {
+                match p.evaluation.sequence_estimate(m) {
+                    Some(e) => row.push(format!("{:.2}", e.mean)),
+                    None => return String::new(),
+                }
+            }
+            t.add_row(row);
+        }
+        out.push_str(&t.to_string());
+        out.push('\n');
+    }
+    out
 }
 
 /// The findings, each with its verdict, its claim and the numbers that decide it, wrapped

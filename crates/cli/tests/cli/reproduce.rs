@@ -38,7 +38,15 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<BTreeMap<String, String>>) {
 fn writes_every_file_and_prints_the_tables() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("res");
-    let stdout = ok(&["reproduce", "--runs", "20", "--out", out.to_str().unwrap()]);
+    let stdout = ok(&[
+        "reproduce",
+        "--runs",
+        "20",
+        "--wide",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(stdout.contains("H(A|S)") && stdout.contains("I(S;A)") && stdout.contains("H4(S)"));
     for f in FILES {
         assert!(out.join(f).is_file(), "{f} missing");
     }
@@ -77,6 +85,33 @@ fn writes_every_file_and_prints_the_tables() {
         "H_R2",
     ] {
         assert!(header.contains(&key.to_string()));
+    }
+    // The measures beyond the paper, for every run, consistent with the plug-in ones.
+    for key in [
+        "H_state_miller_madow",
+        "H_action_miller_madow",
+        "H_R2_miller_madow",
+        "H_action_given_state",
+        "I_state_action",
+        "H1_action",
+        "H4_action",
+        "H4_state",
+        "entropy_rate_action_k1",
+        "excess_entropy_action_k1",
+    ] {
+        assert!(header.contains(&key.to_string()), "{key}");
+    }
+    let f = |r: &BTreeMap<String, String>, k: &str| r[k].parse::<f64>().unwrap();
+    for r in &runs {
+        assert!(f(r, "H_action_miller_madow") >= f(r, "H_action"));
+        assert!(f(r, "H_state_miller_madow") >= f(r, "H_state"));
+        assert!(f(r, "H_action_given_state") <= f(r, "H_action") + 1e-12);
+        let i = f(r, "I_state_action");
+        assert!((f(r, "H_action") - f(r, "H_action_given_state") - i).abs() < 1e-9);
+        assert_eq!(f(r, "H1_action"), f(r, "H_action"));
+        assert_eq!(f(r, "H1_state"), f(r, "H_state"));
+        assert!(f(r, "H4_action") >= f(r, "H3_action") - 1e-12 || f(r, "H4_action") > 0.0);
+        assert!(f(r, "entropy_rate_action_k1") <= f(r, "H_action") + 1e-9);
     }
     // Summary: first-run, mean and half-width for every measure.
     let (header, summary) = read_csv(&out.join("summary.csv"));
