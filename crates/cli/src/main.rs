@@ -3,6 +3,8 @@
 //! Every error is printed as one line on stderr and exits with code 2; nothing is written
 //! when the input is bad.
 
+mod study_cmd;
+
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -45,6 +47,12 @@ enum Command {
     Bench(BenchArgs),
     /// Information measures of the discrete columns of a CSV or TSV file.
     Analyze(AnalyzeArgs),
+    /// Run many learning trials and say how often each of the paper's findings holds.
+    Study(study_cmd::StudyArgs),
+    /// Run a study at every point of a grid over configuration keys.
+    Sweep(study_cmd::SweepArgs),
+    /// Merge the shard directories of one study or sweep into the files of a single run.
+    Merge(study_cmd::MergeArgs),
 }
 
 #[derive(Args, Debug)]
@@ -89,6 +97,9 @@ struct ReproduceArgs {
     /// Frozen evaluation runs per policy (1 is the paper's protocol).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     runs: Option<u64>,
+    /// The learning trial's index: its random streams (trial i of a study with this seed).
+    #[arg(long, default_value_t = 0)]
+    trial: u64,
     /// Output directory.
     #[arg(long, value_name = "DIR", default_value = "results")]
     out: PathBuf,
@@ -351,6 +362,9 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
         }
         Command::Bench(a) => cmd_bench(a, out),
         Command::Analyze(a) => cmd_analyze(a, out),
+        Command::Study(a) => study_cmd::cmd_study(a, started, out),
+        Command::Sweep(a) => study_cmd::cmd_sweep(a, started, out),
+        Command::Merge(a) => study_cmd::cmd_merge(a, started, out),
     }
 }
 
@@ -365,10 +379,15 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
         a.learner.apply(c);
     })?;
     check_out_dir(&a.out)?;
-    let rep = reproduce(&config, 0);
+    let rep = reproduce(&config, a.trial);
+    let trial = if a.trial == 0 {
+        String::new()
+    } else {
+        format!("trial {}, ", a.trial)
+    };
     writeln!(
         out,
-        "Learning trial (seed {}, {} moves): {} policies\n",
+        "Learning trial (seed {}, {trial}{} moves): {} policies\n",
         config.seed,
         config.learning.moves,
         rep.policies.len()

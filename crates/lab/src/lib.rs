@@ -24,6 +24,7 @@ pub mod findings;
 pub mod measures;
 pub mod output;
 pub mod stats;
+pub mod study;
 pub mod tables;
 
 pub use config::{ConfigError, EvaluationParams, ExperimentConfig};

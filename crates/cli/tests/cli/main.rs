@@ -4,6 +4,7 @@ mod analyze;
 mod bad_input;
 mod commands;
 mod reproduce;
+mod study;
 
 use assert_cmd::Command;
 

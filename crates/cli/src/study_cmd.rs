@@ -1,0 +1,406 @@
+//! `entrobot study`, `entrobot sweep` and `entrobot merge`: many trials on all cores, with a
+//! progress bar, clean interruption, resumption, and shards for a scheduler.
+
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::time::{Duration, Instant};
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use entrobot_lab::output::Invocation;
+use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::{ConfigFile, load};
+
+/// Units per block per thread: a block is at most this many trials per thread in memory, and
+/// an interruption loses at most one block.
+const BLOCK_PER_THREAD: u64 = 32;
+
+/// Exit code of an interrupted run (128 + SIGINT).
+const INTERRUPTED: i32 = 130;
+
+#[derive(Args, Debug)]
+pub struct StudyArgs {
+    #[command(flatten)]
+    config: ConfigFile,
+    /// Learning trials (trial i is `reproduce --trial i`).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    trials: Option<u64>,
+    /// Frozen evaluation runs per policy [default: 20, or evaluation.runs of --config].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    runs: Option<u64>,
+    /// Master seed.
+    #[arg(long)]
+    seed: Option<u64>,
+    #[command(flatten)]
+    common: Common,
+}
+
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    /// The sweep plan (see README: Sweeps).
+    #[arg(value_name = "PLAN.toml", required_unless_present = "resume")]
+    plan: Option<PathBuf>,
+    /// Base configuration under the plan's [config] (flags override both).
+    #[arg(long, value_name = "FILE")]
+    config: Option<PathBuf>,
+    /// Trials per point (overrides the plan's `trials`).
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    trials: Option<u64>,
+    /// Master seed of every point (unless the plan sweeps `seed`).
+    #[arg(long)]
+    seed: Option<u64>,
+    #[command(flatten)]
+    common: Common,
+}
+
+#[derive(Args, Debug)]
+struct Common {
+    /// Worker threads [default: all cores].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    threads: Option<u64>,
+    /// Output directory (a shard writes into DIR/shard-I-of-N) [default: study or sweep].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Run only shard I of N (from 1); without it, Slurm's SLURM_ARRAY_TASK_ID,
+    /// SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT choose the shard when set.
+    #[arg(long, value_name = "I/N")]
+    shard: Option<String>,
+    /// Finish the interrupted run in DIR (its settings are read from DIR).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "shard"])]
+    resume: Option<PathBuf>,
+    /// Print the findings (and the rest of the summary) as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args, Debug)]
+pub struct MergeArgs {
+    /// Shard directories of one study or sweep.
+    #[arg(value_name = "DIR", required = true)]
+    dirs: Vec<PathBuf>,
+    /// Output directory.
+    #[arg(long, value_name = "OUT")]
+    out: PathBuf,
+    /// Print the findings as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// The stop flag set by SIGINT / SIGTERM.
+static STOP: AtomicBool = AtomicBool::new(false);
+
+fn install_handler() -> Result<()> {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    let mut res = Ok(());
+    ONCE.call_once(|| {
+        res = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
+    });
+    res.context("cannot install the interrupt handler")
+}
+
+/// The shard from `--shard I/N`, else from Slurm's array variables, else none.
+fn resolve_shard(flag: Option<&str>) -> Result<Option<(u64, u64)>> {
+    if let Some(s) = flag {
+        return Ok(Some(Shard::parse(s)?));
+    }
+    let var = |k: &str| std::env::var(k).ok().filter(|v| !v.trim().is_empty());
+    let (Some(id), Some(min), Some(count)) = (
+        var("SLURM_ARRAY_TASK_ID"),
+        var("SLURM_ARRAY_TASK_MIN"),
+        var("SLURM_ARRAY_TASK_COUNT"),
+    ) else {
+        return Ok(None);
+    };
+    let num = |k: &str, v: &str| -> Result<u64> {
+        v.trim()
+            .parse()
+            .with_context(|| format!("{k}={v}: not a number"))
+    };
+    let (id, min, count) = (
+        num("SLURM_ARRAY_TASK_ID", &id)?,
+        num("SLURM_ARRAY_TASK_MIN", &min)?,
+        num("SLURM_ARRAY_TASK_COUNT", &count)?,
+    );
+    if id < min || id - min + 1 > count {
+        bail!(
+            "SLURM_ARRAY_TASK_ID={id} with SLURM_ARRAY_TASK_MIN={min} and SLURM_ARRAY_TASK_COUNT={count}: not a shard (use a contiguous array such as --array=1-{count})"
+        );
+    }
+    Ok(Some((id - min + 1, count)))
+}
+
+/// Progress on stderr: a bar on a terminal, plain lines every few seconds otherwise.
+struct Progress {
+    bar: Option<ProgressBar>,
+    label: &'static str,
+    total: u64,
+    initial: u64,
+    done: AtomicU64,
+    started: Instant,
+    last_line: Mutex<Instant>,
+}
+
+impl Progress {
+    fn new(label: &'static str, total: u64, initial: u64) -> Progress {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let b = ProgressBar::new(total).with_style(
+                ProgressStyle::with_template(
+                    "{prefix} [{elapsed_precise}] {wide_bar} {pos}/{len} trials  {per_sec}  ETA {eta}",
+                )
+                .expect("a valid template"),
+            );
+            b.set_prefix(label);
+            b.set_position(initial);
+            b.reset_eta();
+            b
+        });
+        Progress {
+            bar,
+            label,
+            total,
+            initial,
+            done: AtomicU64::new(initial),
+            started: Instant::now(),
+            last_line: Mutex::new(Instant::now()),
+        }
+    }
+
+    fn tick(&self) {
+        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(b) = &self.bar {
+            b.inc(1);
+            return;
+        }
+        let mut last = self.last_line.lock().expect("not poisoned");
+        if last.elapsed() >= Duration::from_secs(5) || done == self.total {
+            *last = Instant::now();
+            let secs = self.started.elapsed().as_secs_f64();
+            let rate = (done - self.initial) as f64 / secs.max(1e-9);
+            let eta = (self.total - done) as f64 / rate.max(1e-9);
+            eprintln!(
+                "{}: {done}/{} trials, {rate:.1} trials/s, ETA {eta:.0} s",
+                self.label, self.total
+            );
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.abandon();
+        }
+    }
+}
+
+fn pool(threads: Option<u64>) -> Result<rayon::ThreadPool> {
+    let mut b = rayon::ThreadPoolBuilder::new();
+    if let Some(t) = threads {
+        b = b.num_threads(t as usize);
+    }
+    b.build().context("cannot start the worker threads")
+}
+
+fn invocation(started: Instant) -> Invocation {
+    Invocation {
+        command_line: std::env::args().collect(),
+        wall_time_s: started.elapsed().as_secs_f64(),
+    }
+}
+
+/// Runs (or resumes) a job to completion and writes its files; exits 130 when interrupted.
+fn execute(
+    prepared: Result<study::Prepared, StudyError>,
+    common: &Common,
+    label: &'static str,
+    started: Instant,
+    out: &mut dyn Write,
+) -> Result<()> {
+    let mut prepared = prepared?;
+    let pool = pool(common.threads)?;
+    install_handler()?;
+    let shard = prepared.header().shard;
+    let progress = Progress::new(label, shard.len(), prepared.done());
+    let tick = || progress.tick();
+    let opts = RunOptions {
+        block: BLOCK_PER_THREAD * pool.current_num_threads() as u64,
+        stop: &STOP,
+        progress: &tick,
+    };
+    let outcome = pool.install(|| study::run_units(&mut prepared, &opts))?;
+    progress.finish();
+    let dir = prepared.dir().to_path_buf();
+    drop(prepared);
+    if let Outcome::Interrupted { done, total } = outcome {
+        eprintln!(
+            "interrupted: {done} of {total} trials are recorded in {}; finish with: entrobot {label} --resume {}",
+            dir.display(),
+            dir.display()
+        );
+        std::process::exit(INTERRUPTED);
+    }
+    let finished = study::finish(&dir, invocation(started))?;
+    figures(&finished, &dir)?;
+    print_finished(&finished, &dir, common.json, out)?;
+    eprintln!(
+        "{label}: {} trials done in {:.2} s",
+        shard.len(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// The report's figures for a results directory.
+fn figures(finished: &Finished, dir: &Path) -> Result<()> {
+    let _ = (finished, dir);
+    Ok(())
+}
+
+fn print_finished(f: &Finished, dir: &Path, json: bool, out: &mut dyn Write) -> Result<()> {
+    if json {
+        writeln!(out, "{}", serde_json::to_string_pretty(&f.json)?)?;
+    } else {
+        write!(out, "{}", f.summary)?;
+        writeln!(out, "\nResults written to {}/", dir.display())?;
+    }
+    Ok(())
+}
+
+/// The output directory of a run: `out`, or `out/shard-I-of-N` for a shard.
+fn shard_dir(out: &Path, shard: &Shard) -> PathBuf {
+    if shard.count == 1 {
+        out.to_path_buf()
+    } else {
+        out.join(format!("shard-{}-of-{}", shard.index, shard.count))
+    }
+}
+
+fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepared> {
+    let units = job.units();
+    let shard = match resolve_shard(common.shard.as_deref())? {
+        Some((i, n)) => Shard::of(i, n, units)?,
+        None => Shard::whole(units),
+    };
+    let out = common
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(default_out));
+    Ok(study::prepare_new(&shard_dir(&out, &shard), job, shard)?)
+}
+
+/// Whether a configuration file sets `evaluation.runs` itself.
+fn file_sets_runs(file: &ConfigFile) -> Result<bool> {
+    let Some(path) = &file.config else {
+        return Ok(false);
+    };
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("cannot read configuration {}", path.display()))?;
+    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
+    Ok(table
+        .get("evaluation")
+        .and_then(|e| e.get("runs"))
+        .is_some())
+}
+
+pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
+    let prepared = match &a.common.resume {
+        Some(dir) => {
+            if a.config.config.is_some()
+                || a.trials.is_some()
+                || a.runs.is_some()
+                || a.seed.is_some()
+            {
+                bail!(
+                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs or --seed",
+                    dir.display()
+                );
+            }
+            study::prepare_resume(dir)
+        }
+        None => {
+            let keep_runs = a.runs.is_none() && file_sets_runs(&a.config)?;
+            let config = load(&a.config, |c| {
+                if let Some(s) = a.seed {
+                    c.seed = s;
+                }
+                if !keep_runs {
+                    c.evaluation.runs = a.runs.unwrap_or(20);
+                }
+            })?;
+            Ok(new_run(
+                Job::study(config, a.trials.unwrap_or(1000)),
+                &a.common,
+                "study",
+            )?)
+        }
+    };
+    if let Ok(p) = &prepared
+        && p.header().job.kind != JobKind::Study
+    {
+        bail!(
+            "{} holds a sweep: resume it with entrobot sweep --resume",
+            p.dir().display()
+        );
+    }
+    execute(prepared, &a.common, "study", started, out)
+}
+
+pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
+    let prepared = match &a.common.resume {
+        Some(dir) => {
+            if a.plan.is_some() || a.config.is_some() || a.trials.is_some() || a.seed.is_some() {
+                bail!(
+                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials or --seed",
+                    dir.display()
+                );
+            }
+            study::prepare_resume(dir)
+        }
+        None => {
+            let plan_path = a.plan.as_ref().expect("clap requires a plan");
+            let text = std::fs::read_to_string(plan_path)
+                .with_context(|| format!("cannot read plan {}", plan_path.display()))?;
+            let base = match &a.config {
+                Some(path) => {
+                    // Checked whole first, so its own errors name its keys.
+                    load(
+                        &ConfigFile {
+                            config: Some(path.clone()),
+                        },
+                        |_| {},
+                    )?;
+                    let text = std::fs::read_to_string(path)
+                        .with_context(|| format!("cannot read configuration {}", path.display()))?;
+                    toml::from_str(&text)
+                        .with_context(|| format!("configuration {}", path.display()))?
+                }
+                None => toml::Table::new(),
+            };
+            let plan = study::parse_plan(
+                &text,
+                &plan_path.display().to_string(),
+                base,
+                a.trials,
+                a.seed,
+            )?;
+            Ok(new_run(plan.job, &a.common, "sweep")?)
+        }
+    };
+    if let Ok(p) = &prepared
+        && p.header().job.kind != JobKind::Sweep
+    {
+        bail!(
+            "{} holds a study: resume it with entrobot study --resume",
+            p.dir().display()
+        );
+    }
+    execute(prepared, &a.common, "sweep", started, out)
+}
+
+pub fn cmd_merge(a: MergeArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
+    let finished = study::merge(&a.dirs, &a.out, invocation(started))?;
+    figures(&finished, &a.out)?;
+    print_finished(&finished, &a.out, a.json, out)
+}

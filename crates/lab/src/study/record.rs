@@ -1,0 +1,438 @@
+//! Per-trial records: what a trial contributes to every aggregate, its derived fields
+//! (paper-like, settle move, the policy in effect at a move), and the checksummed line format
+//! of `records.jsonl`.
+
+use std::fs::File;
+use std::io::{BufRead, BufReader};
+use std::path::Path;
+
+use entrobot_sim::{Policy, PolicyRecord, SensorState};
+use serde::{Deserialize, Serialize};
+
+use super::{Job, Shard, StudyError};
+use crate::config::ExperimentConfig;
+use crate::experiment::reproduce_with;
+use crate::measures::Measure;
+
+/// The records file of a study, sweep or shard directory.
+pub const RECORDS_FILE: &str = "records.jsonl";
+
+/// The format tag of the header line.
+pub const FORMAT: &str = "entrobot-records/1";
+
+/// One evaluated policy of a trial, as the aggregates need it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PolicySummary {
+    /// The first move it was in effect.
+    pub first_move: u64,
+    /// The mean of each measure over its frozen runs, indexed by [`Measure::index`].
+    pub means: [f64; Measure::COUNT],
+}
+
+/// One trial of a job: everything an aggregate reads of it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialRecord {
+    /// The unit index (the record's tag; unit order is file order).
+    pub unit: u64,
+    /// The point (0 for a study).
+    pub point: usize,
+    /// The trial index within the point (its SPEC §8 stream index).
+    pub trial: u64,
+    /// The first move of the final policy.
+    pub settle_move: u64,
+    /// The final policy as a robot specification (`entrobot evaluate --policy`).
+    pub final_policy: String,
+    /// Whether the trial tells the paper's story ([`paper_like`]).
+    pub paper_like: bool,
+    /// C1, C2s, C2a, C3, C4, C5, C6 in that order: `None` when a finding does not apply.
+    pub findings: [Option<bool>; 7],
+    /// Every policy of the history, in order.
+    pub policies: Vec<PolicySummary>,
+}
+
+impl TrialRecord {
+    /// Runs unit `unit` (trial `trial` of point `point`, whose configuration is `config`):
+    /// the single-trial protocol of `reproduce`, summarised.
+    pub fn run(config: &ExperimentConfig, unit: u64, point: usize, trial: u64) -> TrialRecord {
+        let rep = reproduce_with(config, trial, false);
+        let records = &rep.learning.history.records;
+        let mut findings = [None; 7];
+        for (slot, f) in findings.iter_mut().zip(&rep.findings) {
+            *slot = f.holds;
+        }
+        TrialRecord {
+            unit,
+            point,
+            trial,
+            settle_move: rep.learning.history.last().first_move,
+            final_policy: rep.learning.history.last().policy.robot_spec(),
+            paper_like: paper_like(records),
+            findings,
+            policies: rep
+                .policies
+                .iter()
+                .map(|p| PolicySummary {
+                    first_move: p.record.first_move,
+                    means: p.evaluation.estimates().map(|e| e.mean),
+                })
+                .collect(),
+        }
+    }
+
+    /// The number of policies in the history.
+    pub fn n_policies(&self) -> usize {
+        self.policies.len()
+    }
+
+    /// The final policy's summary.
+    pub fn last(&self) -> &PolicySummary {
+        self.policies
+            .last()
+            .expect("a trial has at least one policy")
+    }
+}
+
+/// The index (from 0) of the policy in effect at move `t`: the last whose first move is at
+/// most `t`.
+pub fn policy_at(policies: &[PolicySummary], t: u64) -> usize {
+    policies.partition_point(|p| p.first_move <= t).max(1) - 1
+}
+
+/// The learning-time checkpoints of a trial of `moves` moves: every 10 moves below it
+/// (`0, 10, …, 500` for 502 moves).
+pub fn checkpoints(moves: u64) -> Vec<u64> {
+    (0..moves).step_by(10).collect()
+}
+
+const NONE: usize = 0;
+const FL: usize = SensorState::FL as usize;
+const FR: usize = SensorState::FR as usize;
+const FL_FR: usize = (SensorState::FL | SensorState::FR) as usize;
+const F: usize = 0;
+const L: usize = 1;
+const R: usize = 2;
+const A: usize = 3;
+
+/// Whether a policy history tells the paper's story (its Table 1): the changes it makes in
+/// the states `none`, `FL+FR`, `FR` and `FL` — ignoring every other state — are exactly, in
+/// this order, `none` RAND→F, `FL+FR` RAND→A, `FR` RAND→A, `FL` RAND→R, then `FR` A→L, and no
+/// other change in those four states follows. Changes in several of these states at one
+/// policy change (possible only with `learner.update = "on-reward"`) are taken in bitmask
+/// order.
+pub fn paper_like(history: &[PolicyRecord]) -> bool {
+    const STORY: [(usize, Option<usize>, Option<usize>); 5] = [
+        (NONE, None, Some(F)),
+        (FL_FR, None, Some(A)),
+        (FR, None, Some(A)),
+        (FL, None, Some(R)),
+        (FR, Some(A), Some(L)),
+    ];
+    let policies: Vec<&Policy> = history.iter().map(|r| &r.policy).collect();
+    let mut changes = Vec::new();
+    for w in policies.windows(2) {
+        for s in [NONE, FL, FR, FL_FR] {
+            let (from, to) = (w[0].get(s), w[1].get(s));
+            if from != to {
+                changes.push((s, from, to));
+                if changes.len() > STORY.len() {
+                    return false;
+                }
+            }
+        }
+    }
+    changes == STORY
+}
+
+/// The first line of a records file: the job, and the shard of it that the file holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Header {
+    /// Always [`FORMAT`].
+    pub format: String,
+    /// The job.
+    pub job: Job,
+    /// The units this file holds (the whole job for a single-machine run).
+    pub shard: Shard,
+}
+
+/// FNV-1a, 64 bits: the per-line checksum.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for &b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// One line of a records file: the JSON of `value`, a tab, its checksum in hex, a newline.
+pub fn encode_line(value: &impl Serialize) -> String {
+    let json = serde_json::to_string(value).expect("records serialise");
+    format!("{json}\t{:016x}\n", fnv1a(json.as_bytes()))
+}
+
+/// Reads a records file line by line, checking every line's checksum and that the units
+/// follow each other from the shard's start. Any damage is an error naming the file and line.
+pub struct RecordsReader {
+    path: String,
+    reader: BufReader<File>,
+    line_no: u64,
+    header: Header,
+    next_unit: u64,
+    buf: Vec<u8>,
+}
+
+impl RecordsReader {
+    /// Opens `DIR/records.jsonl` and reads its header.
+    pub fn open(dir: &Path) -> Result<RecordsReader, StudyError> {
+        let file = dir.join(RECORDS_FILE);
+        let path = file.display().to_string();
+        let f = File::open(&file).map_err(|e| {
+            StudyError::new(format!(
+                "{}: not a study, sweep or shard directory: cannot read {path}: {e}",
+                dir.display()
+            ))
+        })?;
+        let mut r = RecordsReader {
+            path,
+            reader: BufReader::new(f),
+            line_no: 0,
+            header: Header {
+                format: String::new(),
+                job: Job::study(ExperimentConfig::default(), 0),
+                shard: Shard::whole(0),
+            },
+            next_unit: 0,
+            buf: Vec::new(),
+        };
+        let text = r
+            .next_line()?
+            .ok_or_else(|| StudyError::new(format!("{}: empty records file", r.path)))?;
+        let header: Header = serde_json::from_str(&text).map_err(|e| {
+            StudyError::new(format!("{}:1: not an entrobot records header: {e}", r.path))
+        })?;
+        if header.format != FORMAT {
+            return Err(StudyError::new(format!(
+                "{}:1: unknown records format {:?} (expected {FORMAT})",
+                r.path, header.format
+            )));
+        }
+        r.next_unit = header.shard.start;
+        r.header = header;
+        Ok(r)
+    }
+
+    /// The header.
+    pub fn header(&self) -> &Header {
+        &self.header
+    }
+
+    /// The file's path, for messages.
+    pub fn path(&self) -> &str {
+        &self.path
+    }
+
+    /// The unit the next record must have (the count of records read so far, past the
+    /// shard's start).
+    pub fn next_unit(&self) -> u64 {
+        self.next_unit
+    }
+
+    /// The byte length of the valid part read so far.
+    fn next_line(&mut self) -> Result<Option<String>, StudyError> {
+        self.buf.clear();
+        let n = self
+            .reader
+            .read_until(b'\n', &mut self.buf)
+            .map_err(|e| StudyError::new(format!("cannot read {}: {e}", self.path)))?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.line_no += 1;
+        let at = format!("{}:{}", self.path, self.line_no);
+        if self.buf.last() != Some(&b'\n') {
+            return Err(StudyError::new(format!(
+                "{at}: truncated record (no end of line): the records file is damaged"
+            )));
+        }
+        let line = std::str::from_utf8(&self.buf[..n - 1]).map_err(|_| {
+            StudyError::new(format!(
+                "{at}: corrupted record (not UTF-8): the records file is damaged"
+            ))
+        })?;
+        let (json, sum) = line.rsplit_once('\t').ok_or_else(|| {
+            StudyError::new(format!(
+                "{at}: corrupted record (no checksum): the records file is damaged"
+            ))
+        })?;
+        if u64::from_str_radix(sum, 16).ok() != Some(fnv1a(json.as_bytes())) || sum.len() != 16 {
+            return Err(StudyError::new(format!(
+                "{at}: corrupted record (checksum mismatch): the records file is damaged"
+            )));
+        }
+        Ok(Some(json.to_string()))
+    }
+
+    /// The next record, `None` at the end of the file.
+    pub fn next_record(&mut self) -> Result<Option<TrialRecord>, StudyError> {
+        let Some(json) = self.next_line()? else {
+            return Ok(None);
+        };
+        let at = format!("{}:{}", self.path, self.line_no);
+        let rec: TrialRecord = serde_json::from_str(&json)
+            .map_err(|e| StudyError::new(format!("{at}: corrupted record: {e}")))?;
+        let (point, trial) = self.header.job.unit(rec.unit);
+        if rec.unit != self.next_unit
+            || rec.unit >= self.header.shard.end
+            || (rec.point, rec.trial) != (point, trial)
+            || rec.policies.is_empty()
+        {
+            return Err(StudyError::new(format!(
+                "{at}: record of unit {} where unit {} was expected: the records file is damaged",
+                rec.unit, self.next_unit
+            )));
+        }
+        self.next_unit += 1;
+        Ok(Some(rec))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn history(changes: &[&[(usize, Option<usize>)]]) -> Vec<PolicyRecord> {
+        let mut p = Policy::random(16);
+        let mut out = vec![PolicyRecord {
+            number: 1,
+            first_move: 0,
+            moves: 0,
+            policy: p.clone(),
+        }];
+        for (i, c) in changes.iter().enumerate() {
+            for &(s, a) in c.iter() {
+                p.set(s, a);
+            }
+            out.push(PolicyRecord {
+                number: i + 2,
+                first_move: (i as u64 + 1) * 3,
+                moves: 0,
+                policy: p.clone(),
+            });
+        }
+        out
+    }
+
+    const PAPER: [&[(usize, Option<usize>)]; 7] = [
+        &[(NONE, Some(F))],
+        &[(FL_FR, Some(A))],
+        &[(FR, Some(A))],
+        &[(FL, Some(R))],
+        &[(4, Some(F))],
+        &[(FR, Some(L))],
+        &[(12, Some(F))],
+    ];
+
+    #[test]
+    fn the_papers_table_1_is_paper_like() {
+        let h = history(&PAPER);
+        assert_eq!(h.len(), 8);
+        assert!(paper_like(&h));
+        // Changes in other states anywhere are ignored.
+        let mut v = PAPER.to_vec();
+        v.insert(0, &[(8, Some(L))]);
+        v.push(&[(5, Some(R)), (8, None)]);
+        assert!(paper_like(&history(&v)));
+    }
+
+    #[test]
+    fn other_orders_or_extra_changes_are_not() {
+        // FL before FR.
+        let mut v = PAPER.to_vec();
+        v.swap(2, 3);
+        assert!(!paper_like(&history(&v)));
+        // No FR A -> L.
+        assert!(!paper_like(&history(&PAPER[..5])));
+        // A later change of FL.
+        let mut v = PAPER.to_vec();
+        v.push(&[(FL, Some(L))]);
+        assert!(!paper_like(&history(&v)));
+        // A -> L in FR replaced by A -> R.
+        let mut v = PAPER.to_vec();
+        v[5] = &[(FR, Some(R))];
+        assert!(!paper_like(&history(&v)));
+        // none learns L instead of F.
+        let mut v = PAPER.to_vec();
+        v[0] = &[(NONE, Some(L))];
+        assert!(!paper_like(&history(&v)));
+        // A state that goes back to RAND counts as a change.
+        let mut v = PAPER.to_vec();
+        v.insert(1, &[(NONE, None)]);
+        v.insert(2, &[(NONE, Some(F))]);
+        assert!(!paper_like(&history(&v)));
+        assert!(!paper_like(&history(&[])));
+    }
+
+    fn summaries(first_moves: &[u64]) -> Vec<PolicySummary> {
+        first_moves
+            .iter()
+            .map(|&m| PolicySummary {
+                first_move: m,
+                means: [0.0; Measure::COUNT],
+            })
+            .collect()
+    }
+
+    #[test]
+    fn policy_in_effect_at_checkpoints() {
+        // The paper's Table 1: T = 6, 2, 3, 2, 1, 52, 26, 410.
+        let p = summaries(&[0, 6, 8, 11, 13, 14, 66, 92]);
+        let at: Vec<usize> = [0, 5, 6, 7, 10, 13, 14, 60, 66, 91, 92, 500]
+            .iter()
+            .map(|&t| policy_at(&p, t))
+            .collect();
+        assert_eq!(at, [0, 0, 1, 1, 2, 4, 5, 5, 6, 6, 7, 7]);
+        assert_eq!(policy_at(&summaries(&[0]), 400), 0);
+        let c = checkpoints(502);
+        assert_eq!(c.len(), 51);
+        assert_eq!((c[0], c[1], c[50]), (0, 10, 500));
+        assert_eq!(checkpoints(500).last(), Some(&490));
+        assert_eq!(checkpoints(1), [0]);
+    }
+
+    #[test]
+    fn settle_move_is_the_final_policys_first_move() {
+        let config = ExperimentConfig {
+            evaluation: crate::config::EvaluationParams { runs: 2, moves: 50 },
+            ..ExperimentConfig::default()
+        };
+        let r = TrialRecord::run(&config, 0, 0, 0);
+        let learning = crate::experiment::learning_trial(&config, 0);
+        assert_eq!(r.settle_move, learning.history.last().first_move);
+        assert_eq!(r.n_policies(), learning.history.records.len());
+        assert_eq!(r.settle_move, r.last().first_move);
+        assert_eq!(r.final_policy, learning.history.last().policy.robot_spec());
+    }
+
+    #[test]
+    fn lines_round_trip_and_damage_is_caught() {
+        let rec = TrialRecord {
+            unit: 3,
+            point: 0,
+            trial: 3,
+            settle_move: 92,
+            final_policy: "0=F".into(),
+            paper_like: false,
+            findings: [Some(true), Some(false), None, None, None, None, None],
+            policies: summaries(&[0, 92]),
+        };
+        let line = encode_line(&rec);
+        assert!(line.ends_with('\n') && line.contains('\t'));
+        let (json, sum) = line.trim_end().rsplit_once('\t').unwrap();
+        assert_eq!(
+            u64::from_str_radix(sum, 16).unwrap(),
+            fnv1a(json.as_bytes())
+        );
+        let back: TrialRecord = serde_json::from_str(json).unwrap();
+        assert_eq!(back, rec);
+    }
+}

@@ -1,0 +1,682 @@
+//! Running the units of a job into a records file (block by block, resumable), and writing
+//! every result file from one or more records files in unit order ([`finish`], [`merge`]).
+
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Write};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::aggregate::{Aggregator, FINDING_IDS};
+use super::record::{FORMAT, Header, RECORDS_FILE, RecordsReader, TrialRecord, encode_line};
+use super::{Job, JobKind, Shard, StudyError};
+use crate::measures::Measure;
+use crate::output::{Invocation, Staged};
+
+/// How a run proceeds.
+pub struct RunOptions<'a> {
+    /// Units per block: a block runs in parallel and is written once done, so an interrupted
+    /// run loses at most one block and memory holds at most one block of trials.
+    pub block: u64,
+    /// Set (by a signal handler) to stop after the units already started.
+    pub stop: &'a AtomicBool,
+    /// Called once per finished unit, from any thread.
+    pub progress: &'a (dyn Fn() + Sync),
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Every unit of the shard is recorded.
+    Complete,
+    /// Stopped: `done` of the shard's `total` units are recorded.
+    Interrupted {
+        /// Units recorded.
+        done: u64,
+        /// Units in the shard.
+        total: u64,
+    },
+}
+
+/// A records file open for appending after its last recorded unit.
+pub struct Prepared {
+    dir: PathBuf,
+    header: Header,
+    next: u64,
+    file: File,
+}
+
+impl Prepared {
+    /// The header (job and shard).
+    pub fn header(&self) -> &Header {
+        &self.header
+    }
+
+    /// Units already recorded.
+    pub fn done(&self) -> u64 {
+        self.next - self.header.shard.start
+    }
+
+    /// The directory.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+}
+
+fn io_err(path: &Path, e: std::io::Error) -> StudyError {
+    StudyError::new(format!("cannot write {}: {e}", path.display()))
+}
+
+/// Starts a new run of `shard` of `job` in `dir`: refuses a directory that already holds
+/// records, then writes the header line.
+pub fn prepare_new(dir: &Path, job: Job, shard: Shard) -> Result<Prepared, StudyError> {
+    let path = dir.join(RECORDS_FILE);
+    if path.exists() {
+        return Err(StudyError::new(format!(
+            "{} already holds a run ({RECORDS_FILE}): finish it with --resume {}, or choose another --out",
+            dir.display(),
+            dir.display()
+        )));
+    }
+    if dir.exists() && !dir.is_dir() {
+        return Err(StudyError::new(format!(
+            "--out {}: exists and is not a directory",
+            dir.display()
+        )));
+    }
+    std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    let mut file = OpenOptions::new()
+        .create_new(true)
+        .append(true)
+        .open(&path)
+        .map_err(|e| io_err(&path, e))?;
+    let header = Header {
+        format: FORMAT.to_string(),
+        job,
+        shard,
+    };
+    file.write_all(encode_line(&header).as_bytes())
+        .and_then(|()| file.flush())
+        .map_err(|e| io_err(&path, e))?;
+    Ok(Prepared {
+        dir: dir.to_path_buf(),
+        next: header.shard.start,
+        header,
+        file,
+    })
+}
+
+/// Reopens the run in `dir` after checking every recorded line; the next unit is the one
+/// after the last record.
+pub fn prepare_resume(dir: &Path) -> Result<Prepared, StudyError> {
+    let mut reader = RecordsReader::open(dir)?;
+    while reader.next_record()?.is_some() {}
+    let path = dir.join(RECORDS_FILE);
+    let file = OpenOptions::new()
+        .append(true)
+        .open(&path)
+        .map_err(|e| io_err(&path, e))?;
+    Ok(Prepared {
+        dir: dir.to_path_buf(),
+        header: reader.header().clone(),
+        next: reader.next_unit(),
+        file,
+    })
+}
+
+/// Runs the remaining units of `p` in blocks on the current rayon pool, appending each
+/// block's records in unit order and flushing them.
+pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyError> {
+    let path = p.dir.join(RECORDS_FILE);
+    let job = &p.header.job;
+    let end = p.header.shard.end;
+    let block = opts.block.max(1);
+    while p.next < end {
+        if opts.stop.load(Ordering::SeqCst) {
+            break;
+        }
+        let stop_at = (p.next + block).min(end);
+        let done: Vec<Option<TrialRecord>> = (p.next..stop_at)
+            .into_par_iter()
+            .map(|u| {
+                if opts.stop.load(Ordering::SeqCst) {
+                    return None;
+                }
+                let (point, trial) = job.unit(u);
+                let r = TrialRecord::run(&job.points[point].config, u, point, trial);
+                (opts.progress)();
+                Some(r)
+            })
+            .collect();
+        let mut w = BufWriter::new(&mut p.file);
+        let mut written = 0;
+        for r in done.iter().map_while(Option::as_ref) {
+            w.write_all(encode_line(r).as_bytes())
+                .map_err(|e| io_err(&path, e))?;
+            written += 1;
+        }
+        w.flush().map_err(|e| io_err(&path, e))?;
+        p.next += written;
+        if written < done.len() as u64 {
+            break;
+        }
+    }
+    let total = p.header.shard.len();
+    Ok(if p.next == end {
+        Outcome::Complete
+    } else {
+        Outcome::Interrupted {
+            done: p.done(),
+            total,
+        }
+    })
+}
+
+/// What [`finish`] and [`merge`] wrote.
+#[derive(Debug, Clone)]
+pub struct Finished {
+    /// The job.
+    pub job: Job,
+    /// The printed summary.
+    pub summary: String,
+    /// The summary as JSON (the findings and the rest; `--json` prints it).
+    pub json: serde_json::Value,
+}
+
+#[derive(Serialize)]
+struct StudyManifest<'a> {
+    tool: &'static str,
+    version: &'static str,
+    kind: JobKind,
+    trials_per_point: u64,
+    points: usize,
+    units: u64,
+    /// The units these files aggregate (`null` for a whole job).
+    shard: Option<Shard>,
+    job: &'a Job,
+    invocation: Invocation,
+}
+
+/// Writes every result file of the complete run in `dir` (see [`merge`] for the files).
+pub fn finish(dir: &Path, invocation: Invocation) -> Result<Finished, StudyError> {
+    write_results(&[dir.to_path_buf()], dir, invocation, false)
+}
+
+/// Checks that `inputs` (shard directories of one job) hold every unit exactly once, each
+/// complete and undamaged, and writes into `out` the files a single-machine run of the job
+/// writes: `records.jsonl` and, for a study, `trials.csv`, `by_time.csv`, `by_stage.csv`,
+/// `findings.csv`, `findings_paper_like.csv`, `distributions.csv`, `final_policies.csv`,
+/// `summary.json`, `summary.txt`; for a sweep `sweep_trials.csv`, `points.csv`,
+/// `point_findings.csv`, `summary.txt`; and `manifest.json`.
+pub fn merge(
+    inputs: &[PathBuf],
+    out: &Path,
+    invocation: Invocation,
+) -> Result<Finished, StudyError> {
+    if inputs.is_empty() {
+        return Err(StudyError::new("merge: no shard directory given"));
+    }
+    let canon = |p: &Path| std::fs::canonicalize(p).ok();
+    if let Some(o) = canon(out)
+        && let Some(i) = inputs.iter().find(|i| canon(i) == Some(o.clone()))
+    {
+        return Err(StudyError::new(format!(
+            "merge: --out {} is one of the shards ({}); choose another directory",
+            out.display(),
+            i.display()
+        )));
+    }
+    write_results(inputs, out, invocation, true)
+}
+
+/// Orders the readers by shard and checks they tile the job exactly once.
+fn plan_inputs(inputs: &[PathBuf]) -> Result<Vec<(PathBuf, RecordsReader)>, StudyError> {
+    let mut readers = Vec::new();
+    for dir in inputs {
+        readers.push((dir.clone(), RecordsReader::open(dir)?));
+    }
+    let (dir0, first) = (&readers[0].0, readers[0].1.header().clone());
+    for (dir, r) in &readers[1..] {
+        if r.header().job != first.job {
+            return Err(StudyError::new(format!(
+                "merge: {} is a shard of a different job than {} (configuration, trials or points differ)",
+                dir.display(),
+                dir0.display()
+            )));
+        }
+    }
+    readers.sort_by_key(|(_, r)| (r.header().shard.start, r.header().shard.end));
+    let units = first.job.units();
+    let mut next = 0;
+    let mut prev: Option<&(PathBuf, RecordsReader)> = None;
+    let missing = |from: u64, to: u64, readers: &[(PathBuf, RecordsReader)]| {
+        let count = first.shard.count;
+        let which: Vec<String> = (1..=count)
+            .filter_map(|i| Shard::of(i, count, units).ok())
+            .filter(|s| s.start < to && s.end > from && !s.is_empty())
+            .filter(|s| readers.iter().all(|(_, r)| r.header().shard != *s))
+            .map(|s| format!("{}/{}", s.index, s.count))
+            .collect();
+        let shards = if which.is_empty() {
+            String::new()
+        } else {
+            format!(" (shard {} missing)", which.join(", "))
+        };
+        StudyError::new(format!(
+            "merge: units {from}..{to} of {units} are in no directory given{shards}"
+        ))
+    };
+    for item in &readers {
+        let s = item.1.header().shard;
+        if s.start < next {
+            let (pd, ps) = prev
+                .map(|(d, r)| (d.display().to_string(), r.header().shard))
+                .expect("an earlier shard");
+            let what = if ps == s {
+                format!("are both shard {}/{}", s.index, s.count)
+            } else {
+                format!("overlap (units {}..{})", s.start, next.min(s.end))
+            };
+            return Err(StudyError::new(format!(
+                "merge: {pd} and {} {what}: each trial must come from exactly one shard",
+                item.0.display()
+            )));
+        }
+        if s.start > next {
+            return Err(missing(next, s.start, &readers));
+        }
+        next = s.end;
+        prev = Some(item);
+    }
+    if next < units {
+        return Err(missing(next, units, &readers));
+    }
+    Ok(readers)
+}
+
+fn finding_cell(f: Option<bool>) -> &'static str {
+    match f {
+        Some(true) => "1",
+        Some(false) => "0",
+        None => "",
+    }
+}
+
+fn trial_header() -> Vec<String> {
+    let mut h: Vec<String> = ["trial", "n_policies", "settle_move", "final_policy"]
+        .map(String::from)
+        .into();
+    h.extend(FINDING_IDS.iter().map(|s| s.to_string()));
+    h.push("paper_like".into());
+    h.extend(Measure::ALL.iter().map(|m| format!("final_{}", m.key())));
+    h
+}
+
+fn trial_row(r: &TrialRecord) -> Vec<String> {
+    let mut row = vec![
+        r.trial.to_string(),
+        r.n_policies().to_string(),
+        r.settle_move.to_string(),
+        r.final_policy.clone(),
+    ];
+    row.extend(r.findings.iter().map(|&f| finding_cell(f).to_string()));
+    row.push((r.paper_like as u8).to_string());
+    row.extend(r.last().means.iter().map(f64::to_string));
+    row
+}
+
+fn csv_err(path: &Path, e: csv::Error) -> StudyError {
+    StudyError::new(format!("cannot write {}: {e}", path.display()))
+}
+
+fn stage_rows(
+    st: &mut Staged,
+    name: &str,
+    header: &[&str],
+    rows: Vec<Vec<String>>,
+) -> Result<(), StudyError> {
+    st.csv(name, |w| {
+        w.write_record(header)?;
+        for r in rows {
+            w.write_record(&r)?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+/// Streams the records of `inputs` in unit order into every result file in `out`. A merge
+/// checks that the inputs tile the whole job and rewrites the records file; otherwise the one
+/// input is `out` itself, whatever slice of the job it holds.
+fn write_results(
+    inputs: &[PathBuf],
+    out: &Path,
+    invocation: Invocation,
+    merging: bool,
+) -> Result<Finished, StudyError> {
+    let readers = if merging {
+        plan_inputs(inputs)?
+    } else {
+        vec![(inputs[0].clone(), RecordsReader::open(&inputs[0])?)]
+    };
+    let header = readers[0].1.header().clone();
+    let job = header.job.clone();
+    let shard = if merging {
+        Shard::whole(job.units())
+    } else {
+        header.shard
+    };
+    if out.exists() && !out.is_dir() {
+        return Err(StudyError::new(format!(
+            "--out {}: exists and is not a directory",
+            out.display()
+        )));
+    }
+    let mut st = Staged::new(out)?;
+    match stage_all(&mut st, readers, &job, shard, out, invocation, merging) {
+        Ok(f) => {
+            st.commit()?;
+            Ok(f)
+        }
+        Err(e) => {
+            st.abandon();
+            Err(e)
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn stage_all(
+    st: &mut Staged,
+    readers: Vec<(PathBuf, RecordsReader)>,
+    job: &Job,
+    shard: Shard,
+    out: &Path,
+    invocation: Invocation,
+    restage_records: bool,
+) -> Result<Finished, StudyError> {
+    let sweep = job.kind == JobKind::Sweep;
+    let keys = job.param_keys();
+    let trials_name = if sweep {
+        "sweep_trials.csv"
+    } else {
+        "trials.csv"
+    };
+    let trials_path = out.join(trials_name);
+    let mut trials_csv = csv::Writer::from_writer(BufWriter::new(st.stream(trials_name)?));
+    let mut header_row: Vec<String> = Vec::new();
+    if sweep {
+        header_row.push("point".into());
+        header_row.extend(keys.iter().cloned());
+    }
+    header_row.extend(trial_header());
+    trials_csv
+        .write_record(&header_row)
+        .map_err(|e| csv_err(&trials_path, e))?;
+    let records_path = out.join(RECORDS_FILE);
+    let mut records = if restage_records {
+        let mut w = BufWriter::new(st.stream(RECORDS_FILE)?);
+        let h = Header {
+            format: FORMAT.to_string(),
+            job: job.clone(),
+            shard,
+        };
+        w.write_all(encode_line(&h).as_bytes())
+            .map_err(|e| io_err(&records_path, e))?;
+        Some(w)
+    } else {
+        None
+    };
+
+    // Per point: one aggregator at a time (units are point-major).
+    let mut done: Vec<(usize, Aggregator)> = Vec::new();
+    let mut current: Option<(usize, Aggregator)> = None;
+    let mut point_rows: Vec<Vec<String>> = Vec::new();
+    let mut point_finding_rows: Vec<Vec<String>> = Vec::new();
+    let mut summary = String::new();
+    let close = |(p, agg): (usize, Aggregator),
+                 done: &mut Vec<(usize, Aggregator)>,
+                 point_rows: &mut Vec<Vec<String>>,
+                 point_finding_rows: &mut Vec<Vec<String>>,
+                 summary: &mut String| {
+        if sweep {
+            let params: Vec<String> = job.points[p]
+                .params
+                .iter()
+                .map(|x| x.value.clone())
+                .collect();
+            point_rows.push(point_row(p, &params, &agg));
+            for row in agg.findings_rows(false) {
+                let mut r = vec![p.to_string()];
+                r.extend(params.iter().cloned());
+                r.extend(row);
+                point_finding_rows.push(r);
+            }
+            summary.push_str(&point_summary(job, p, &agg));
+        } else {
+            done.push((p, agg));
+        }
+    };
+    for (dir, mut reader) in readers {
+        let s = reader.header().shard;
+        while let Some(r) = reader.next_record()? {
+            if let Some(w) = records.as_mut() {
+                w.write_all(encode_line(&r).as_bytes())
+                    .map_err(|e| io_err(&records_path, e))?;
+            }
+            if current.as_ref().is_none_or(|(p, _)| *p != r.point) {
+                if let Some(c) = current.take() {
+                    close(
+                        c,
+                        &mut done,
+                        &mut point_rows,
+                        &mut point_finding_rows,
+                        &mut summary,
+                    );
+                }
+                let moves = job.points[r.point].config.learning.moves;
+                current = Some((r.point, Aggregator::new(moves)));
+            }
+            let (_, agg) = current.as_mut().expect("set above");
+            agg.push(&r);
+            let mut row: Vec<String> = Vec::with_capacity(header_row.len());
+            if sweep {
+                row.push(r.point.to_string());
+                row.extend(job.points[r.point].params.iter().map(|x| x.value.clone()));
+            }
+            row.extend(trial_row(&r));
+            trials_csv
+                .write_record(&row)
+                .map_err(|e| csv_err(&trials_path, e))?;
+        }
+        if reader.next_unit() != s.end {
+            return Err(StudyError::new(format!(
+                "{}: shard {}/{} is incomplete: {} of its {} trials are recorded (finish it with --resume {})",
+                dir.display(),
+                s.index,
+                s.count,
+                reader.next_unit() - s.start,
+                s.len(),
+                dir.display()
+            )));
+        }
+    }
+    if let Some(c) = current.take() {
+        close(
+            c,
+            &mut done,
+            &mut point_rows,
+            &mut point_finding_rows,
+            &mut summary,
+        );
+    }
+    let mut inner = trials_csv
+        .into_inner()
+        .map_err(|e| io_err(&trials_path, e.into_error()))?;
+    inner.flush().map_err(|e| io_err(&trials_path, e))?;
+    if let Some(mut w) = records {
+        w.flush().map_err(|e| io_err(&records_path, e))?;
+    }
+
+    let stat_header = ["measure", "trials", "mean", "sd", "ci_low", "ci_high"];
+    let findings_header = [
+        "finding", "holds", "trials", "fraction", "ci_low", "ci_high",
+    ];
+    let json;
+    if sweep {
+        let mut h: Vec<String> = vec!["point".into()];
+        h.extend(keys.iter().cloned());
+        h.extend(point_columns());
+        let h: Vec<&str> = h.iter().map(String::as_str).collect();
+        stage_rows(st, "points.csv", &h, point_rows)?;
+        let mut h: Vec<String> = vec!["point".into()];
+        h.extend(keys.iter().cloned());
+        h.extend(findings_header.iter().map(|s| s.to_string()));
+        let h: Vec<&str> = h.iter().map(String::as_str).collect();
+        stage_rows(st, "point_findings.csv", &h, point_finding_rows)?;
+        json = serde_json::json!({"points": job.points.len(), "trials_per_point": job.trials});
+    } else {
+        let agg = match done.pop() {
+            Some((_, a)) => a,
+            None => Aggregator::new(job.points[0].config.learning.moves),
+        };
+        let mut h = vec!["t"];
+        h.extend(stat_header);
+        stage_rows(st, "by_time.csv", &h, agg.by_time_rows())?;
+        let mut h = vec!["stage"];
+        h.extend(stat_header);
+        stage_rows(st, "by_stage.csv", &h, agg.by_stage_rows())?;
+        stage_rows(
+            st,
+            "findings.csv",
+            &findings_header,
+            agg.findings_rows(false),
+        )?;
+        stage_rows(
+            st,
+            "findings_paper_like.csv",
+            &findings_header,
+            agg.findings_rows(true),
+        )?;
+        stage_rows(
+            st,
+            "distributions.csv",
+            &["quantity", "value", "trials", "fraction"],
+            agg.distribution_rows(),
+        )?;
+        stage_rows(
+            st,
+            "final_policies.csv",
+            &["rank", "policy", "trials", "fraction"],
+            agg.final_policy_rows(),
+        )?;
+        let c = &job.points[0].config;
+        summary = agg.summary_text(c.seed, c.evaluation.runs);
+        json = agg.summary_json();
+        st.json("summary.json", &json)?;
+    }
+    st.bytes("summary.txt", summary.as_bytes())?;
+    st.json(
+        "manifest.json",
+        &StudyManifest {
+            tool: "entrobot",
+            version: env!("CARGO_PKG_VERSION"),
+            kind: job.kind,
+            trials_per_point: job.trials,
+            points: job.points.len(),
+            units: job.units(),
+            shard: (shard != Shard::whole(job.units())).then_some(shard),
+            job,
+            invocation,
+        },
+    )?;
+    Ok(Finished {
+        job: job.clone(),
+        summary,
+        json,
+    })
+}
+
+/// The aggregate columns of `points.csv` after `point` and the swept keys.
+fn point_columns() -> Vec<String> {
+    let mut h: Vec<String> = vec![
+        "trials".into(),
+        "n_policies_mean".into(),
+        "settle_move_mean".into(),
+        "paper_like_fraction".into(),
+    ];
+    for id in FINDING_IDS {
+        for s in ["holds", "trials", "fraction", "ci_low", "ci_high"] {
+            h.push(format!("{id}_{s}"));
+        }
+    }
+    for m in Measure::ALL {
+        for s in ["mean", "sd", "ci_low", "ci_high"] {
+            h.push(format!("final_{}_{s}", m.key()));
+        }
+    }
+    h
+}
+
+fn point_row(p: usize, params: &[String], agg: &Aggregator) -> Vec<String> {
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
+    let mut row = vec![p.to_string()];
+    row.extend(params.iter().cloned());
+    row.push(agg.trials().to_string());
+    row.push(opt(agg.n_policies_estimate().map(|e| e.mean)));
+    row.push(opt(agg.settle_estimate().map(|e| e.mean)));
+    let pl = agg.summary_json()["paper_like"]["trials"]
+        .as_u64()
+        .unwrap_or(0);
+    row.push((pl as f64 / agg.trials() as f64).to_string());
+    for c in agg.findings() {
+        let ci = c.interval();
+        row.extend([
+            c.holds.to_string(),
+            c.trials.to_string(),
+            opt(c.fraction()),
+            opt(ci.map(|x| x.0)),
+            opt(ci.map(|x| x.1)),
+        ]);
+    }
+    for m in Measure::ALL {
+        match agg.final_estimate(m) {
+            Some(e) => {
+                let hw = e.half_width();
+                row.extend([
+                    e.mean.to_string(),
+                    opt(e.sd),
+                    opt(hw.map(|h| e.mean - h)),
+                    opt(hw.map(|h| e.mean + h)),
+                ]);
+            }
+            None => row.extend(std::iter::repeat_n(String::new(), 4)),
+        }
+    }
+    row
+}
+
+fn point_summary(job: &Job, p: usize, agg: &Aggregator) -> String {
+    let params: Vec<String> = job.points[p]
+        .params
+        .iter()
+        .map(|x| format!("{} = {}", x.key, x.value))
+        .collect();
+    let fr: Vec<String> = FINDING_IDS
+        .iter()
+        .zip(agg.findings())
+        .map(|(id, c)| match c.fraction() {
+            Some(f) => format!("{id} {f:.2}"),
+            None => format!("{id} n/a"),
+        })
+        .collect();
+    let np = agg.n_policies_estimate().map_or(0.0, |e| e.mean);
+    format!(
+        "point {p} ({}): {} trials, {np:.2} policies; {}\n",
+        params.join(", "),
+        agg.trials(),
+        fr.join(", ")
+    )
+}
