@@ -107,16 +107,6 @@ impl Staged {
         Ok(handle)
     }
 
-    /// Stages `name` as a file the caller writes in a stream (for files too large to build
-    /// in memory): returns a handle to its temporary file, renamed into place by
-    /// [`Staged::commit`] like the others. Flush any buffer over it before committing.
-    pub fn stream(&mut self, name: &str) -> Result<std::fs::File, OutputError> {
-        let f = tempfile::NamedTempFile::new_in(&self.dir).map_err(self.io(name))?;
-        let handle = f.reopen().map_err(self.io(name))?;
-        self.files.push((f, self.dir.join(name)));
-        Ok(handle)
-    }
-
     /// Stages a CSV file built by `fill`.
     pub fn csv(
         &mut self,
