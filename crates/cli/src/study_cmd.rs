@@ -254,7 +254,20 @@ fn execute(
 
 /// The report's figures for a results directory.
 fn figures(finished: &Finished, dir: &Path) -> Result<()> {
-    let _ = (finished, dir);
+    let files = match finished.job.kind {
+        JobKind::Study => entrobot_report::study::render_study(dir)?,
+        JobKind::Sweep => entrobot_report::study::render_sweep(dir)?,
+    };
+    if files.is_empty() {
+        return Ok(());
+    }
+    std::fs::create_dir_all(dir.join("figures"))
+        .with_context(|| format!("cannot create {}", dir.join("figures").display()))?;
+    let mut st = entrobot_lab::output::Staged::new(dir)?;
+    for (path, bytes) in &files {
+        st.bytes(&path.to_string_lossy(), bytes)?;
+    }
+    st.commit()?;
     Ok(())
 }
 

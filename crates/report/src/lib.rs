@@ -18,6 +18,7 @@ pub mod data;
 pub mod figures;
 pub mod html;
 pub mod replay;
+pub mod study;
 
 use std::path::PathBuf;
 

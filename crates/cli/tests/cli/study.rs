@@ -138,6 +138,18 @@ fn identical_for_any_thread_count_and_after_a_merge() {
     same_files(&one, &merged2, &STUDY_FILES);
 
     // trials.csv: one row per trial in index order; findings.csv as specified.
+    // The study page and its figures (crates/report).
+    let page = std::fs::read_to_string(one.join("study.html")).unwrap();
+    assert!(page.contains("<svg") && page.contains("C6") && page.contains("Wilson"));
+    for f in ["figures/study_entropy.svg", "figures/study_reward.svg"] {
+        assert!(
+            std::fs::read_to_string(one.join(f))
+                .unwrap()
+                .contains("<svg"),
+            "{f}"
+        );
+    }
+
     let trials = std::fs::read_to_string(one.join("trials.csv")).unwrap();
     let mut lines = trials.lines();
     assert!(
@@ -415,6 +427,7 @@ fn sweeps_run_shard_and_refuse_bad_plans_before_any_work() {
     assert!(rows.starts_with("point,world.turn_noise_max,trial,n_policies,"));
     assert_eq!(rows.lines().count(), 1 + 12);
     assert!(rows.contains("\n1,0.06,3,"));
+    assert!(whole.join("figures/sweep.svg").is_file());
     let points = std::fs::read_to_string(whole.join("points.csv")).unwrap();
     assert_eq!(points.lines().count(), 1 + 3);
     assert!(points.starts_with("point,world.turn_noise_max,trials,"));
