@@ -3,6 +3,7 @@
 //! Every error is printed as one line on stderr and exits with code 2; nothing is written
 //! when the input is bad.
 
+mod report_cmd;
 mod study_cmd;
 
 use std::io::Write;
@@ -47,6 +48,10 @@ enum Command {
     Bench(BenchArgs),
     /// Information measures of the discrete columns of a CSV or TSV file.
     Analyze(AnalyzeArgs),
+    /// Redraw the figures, report.html and replay.html of a results directory from its files.
+    Report(report_cmd::ReportArgs),
+    /// Write a self-contained HTML replay of the learning trial or of a policy's first run.
+    Replay(report_cmd::ReplayArgs),
     /// Run many learning trials and say how often each of the paper's findings holds.
     Study(study_cmd::StudyArgs),
     /// Run a study at every point of a grid over configuration keys.
@@ -362,6 +367,8 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
         }
         Command::Bench(a) => cmd_bench(a, out),
         Command::Analyze(a) => cmd_analyze(a, out),
+        Command::Report(a) => report_cmd::cmd_report(a, out),
+        Command::Replay(a) => report_cmd::cmd_replay(a, out),
         Command::Study(a) => study_cmd::cmd_study(a, started, out),
         Command::Sweep(a) => study_cmd::cmd_sweep(a, started, out),
         Command::Merge(a) => study_cmd::cmd_merge(a, started, out),
@@ -417,6 +424,8 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
         wall_time_s: started.elapsed().as_secs_f64(),
     };
     write_reproduction(&a.out, &rep, invocation)?;
+    // Figures, report.html and replay.html, read back from the files just written.
+    report_cmd::write_report(&a.out)?;
     writeln!(out, "\nResults written to {}/", a.out.display())?;
     Ok(())
 }

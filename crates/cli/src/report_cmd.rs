@@ -1,0 +1,131 @@
+//! `entrobot report` and `entrobot replay`: figures, `report.html` and `replay.html` made
+//! from a results directory by `entrobot-report`, written atomically with the lab's
+//! [`Staged`] files (all or nothing).
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use entrobot_lab::output::Staged;
+use entrobot_report::{ReplaySource, Results};
+
+#[derive(Args, Debug)]
+pub struct ReportArgs {
+    /// A results directory written by `entrobot reproduce`.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+}
+
+#[derive(Args, Debug)]
+pub struct ReplayArgs {
+    /// A results directory written by `entrobot reproduce`.
+    #[arg(value_name = "DIR")]
+    pub dir: PathBuf,
+    /// Replay the first evaluation run of policy K (from trajectories.csv).
+    #[arg(long, value_name = "K", conflicts_with = "learning")]
+    pub policy: Option<u32>,
+    /// Replay the learning trial (from learning.csv); the default.
+    #[arg(long)]
+    pub learning: bool,
+    /// The HTML file to write [default: DIR/replay.html, or DIR/replay-policy-K.html].
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
+fn check_dir(dir: &Path) -> Result<()> {
+    if !dir.is_dir() {
+        bail!("{}: not a results directory", dir.display());
+    }
+    Ok(())
+}
+
+/// Stages `files` (paths relative to `dir`) in their directories and renames them all into
+/// place, or none of them.
+fn write_files(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
+    let mut groups: Vec<(PathBuf, Staged)> = Vec::new();
+    let mut stage = || -> Result<()> {
+        for (rel, bytes) in files {
+            let path = dir.join(rel);
+            let parent = path.parent().unwrap_or(dir).to_path_buf();
+            let name = path
+                .file_name()
+                .with_context(|| format!("{}: no file name", path.display()))?
+                .to_string_lossy()
+                .into_owned();
+            let i = match groups.iter().position(|(d, _)| *d == parent) {
+                Some(i) => i,
+                None => {
+                    groups.push((parent.clone(), Staged::new(&parent)?));
+                    groups.len() - 1
+                }
+            };
+            groups[i].1.bytes(&name, bytes)?;
+        }
+        Ok(())
+    };
+    let staged = stage();
+    match staged {
+        Ok(()) => {
+            for (_, s) in groups {
+                s.commit()?;
+            }
+            Ok(())
+        }
+        Err(e) => {
+            // Innermost directories (created last) first, so an emptied one is removed.
+            for (_, s) in groups.into_iter().rev() {
+                s.abandon();
+            }
+            Err(e)
+        }
+    }
+}
+
+/// Writes `figures/*.svg`, `report.html` and `replay.html` (the learning trial) into the
+/// results directory `dir`, from its files alone.
+pub fn write_report(dir: &Path) -> Result<usize> {
+    check_dir(dir)?;
+    let rendered = entrobot_report::render(dir)?;
+    write_files(dir, &rendered.files)?;
+    Ok(rendered.files.len())
+}
+
+/// `entrobot report DIR`.
+pub fn cmd_report(a: ReportArgs, out: &mut dyn Write) -> Result<()> {
+    let n = write_report(&a.dir)?;
+    writeln!(
+        out,
+        "{n} files written to {}: figures/*.svg, report.html, replay.html",
+        a.dir.display()
+    )?;
+    Ok(())
+}
+
+/// `entrobot replay DIR [--policy K | --learning] [--out FILE]`.
+pub fn cmd_replay(a: ReplayArgs, out: &mut dyn Write) -> Result<()> {
+    check_dir(&a.dir)?;
+    let source = match a.policy {
+        Some(k) => ReplaySource::Policy(k),
+        None => ReplaySource::Learning,
+    };
+    let file = a.out.clone().unwrap_or_else(|| match source {
+        ReplaySource::Learning => a.dir.join("replay.html"),
+        ReplaySource::Policy(k) => a.dir.join(format!("replay-policy-{k}.html")),
+    });
+    if file.is_dir() {
+        bail!("--out {}: is a directory", file.display());
+    }
+    let results = Results::read(&a.dir)?;
+    let html = entrobot_report::replay::replay_html(&results, source)?;
+    let parent = match file.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = file
+        .file_name()
+        .with_context(|| format!("--out {}: no file name", file.display()))?;
+    write_files(&parent, &[(PathBuf::from(name), html.into_bytes())])?;
+    writeln!(out, "Replay written to {}", file.display())?;
+    Ok(())
+}
