@@ -65,6 +65,7 @@ figure{margin:1.5em 0;padding:.6em;border:1px solid #ddd;background:#fff}
 figure svg{max-width:100%;height:auto;display:block;margin:auto}
 figcaption{font-size:.92em;color:#333;margin-top:.4em}
 .holds{color:#0b6b2b;font-weight:600}.fails{color:#a11;font-weight:600}.na{color:#777;font-weight:600}
+.wide{overflow-x:auto;max-width:100%}
 .note{color:#555;font-size:.9em}code{background:#f4f4f4;padding:0 .2em}
 "#;
 
@@ -170,7 +171,7 @@ fn measures_table(r: &Results) -> String {
         ("total_reward", "total reward", 1),
     ];
     debug_assert!(labels.iter().all(|(k, _, _)| MEASURE_KEYS.contains(k)));
-    let mut s = String::new();
+    let mut s = String::from("<div class=\"wide\">");
     s.push_str("<table id=\"measures\"><thead><tr><th>policy</th><th>first move</th><th>T</th><th>runs</th>");
     for (_, l, _) in labels {
         let _ = write!(s, "<th>{l}</th>");
@@ -199,7 +200,7 @@ fn measures_table(r: &Results) -> String {
             esc(spec)
         );
     }
-    s.push_str("</tbody></table>");
+    s.push_str("</tbody></table></div>");
     s
 }
 
