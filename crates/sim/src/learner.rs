@@ -406,14 +406,22 @@ pub fn greedy_of(values: &[f64], tried: bool, current: Option<usize>) -> Option<
     if !tried {
         return None;
     }
-    let first = values[0];
-    if values.iter().all(|&v| v == first) {
+    // One pass: the first maximum, and whether every value equals the first.
+    let v0 = values[0];
+    let (mut max, mut first, mut all_equal) = (v0, 0, true);
+    for (i, &v) in values.iter().enumerate().skip(1) {
+        all_equal &= v == v0;
+        if v > max {
+            max = v;
+            first = i;
+        }
+    }
+    if all_equal {
         return None;
     }
-    let max = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     match current {
         Some(c) if values[c] == max => Some(c),
-        _ => values.iter().position(|&v| v == max),
+        _ => Some(first),
     }
 }
 

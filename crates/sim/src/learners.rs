@@ -40,12 +40,18 @@ impl ValueTable {
         &self.q[s * self.n_actions..(s + 1) * self.n_actions]
     }
 
+    /// `max_a Q(s, a)`. The greedy action, when there is one, is always a maximum (the
+    /// invariant [`ValueTable::update`] keeps), so no scan is needed then.
     #[inline]
     fn max(&self, s: usize) -> f64 {
-        self.values(s)
-            .iter()
-            .copied()
-            .fold(f64::NEG_INFINITY, f64::max)
+        match self.policy.get(s) {
+            Some(g) => self.q[s * self.n_actions + g],
+            None => self
+                .values(s)
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max),
+        }
     }
 
     /// Moves `Q(s, a)` towards `target` (sample mean when `alpha` is `None`), then
@@ -54,15 +60,25 @@ impl ValueTable {
     fn update(&mut self, s: usize, a: usize, target: f64, alpha: Option<f64>) -> bool {
         let i = s * self.n_actions + a;
         self.count[i] += 1;
-        let step = alpha.unwrap_or(1.0 / self.count[i] as f64);
-        if self.count[i] == 1 && alpha.is_none() {
-            self.q[i] = target;
-        } else {
-            self.q[i] += step * (target - self.q[i]);
-        }
+        let old = self.q[i];
+        self.q[i] = match alpha {
+            None if self.count[i] == 1 => target,
+            None => old + (target - old) / self.count[i] as f64,
+            Some(step) => old + step * (target - old),
+        };
         self.tried[s] = true;
-        let g = greedy_of(self.values(s), true, self.policy.get(s));
-        if g != self.policy.get(s) {
+        let current = self.policy.get(s);
+        // Most updates cannot change the greedy action: another action that stays strictly
+        // below the greedy one, or the greedy action itself going up. Only the rest need the
+        // full rule of `greedy_of` (which also catches values becoming all equal).
+        if let Some(c) = current {
+            let qc = self.q[s * self.n_actions + c];
+            if (a != c && self.q[i] < qc) || (a == c && self.q[i] > old) {
+                return false;
+            }
+        }
+        let g = greedy_of(self.values(s), true, current);
+        if g != current {
             self.policy.set(s, g);
             true
         } else {
