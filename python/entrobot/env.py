@@ -129,6 +129,7 @@ class RobotVectorEnv(VectorEnv):
         self._rngs: list[np.random.Generator | None] = [None] * n
         self._pending = np.zeros(n, dtype=np.uint64)
         self._ones = np.ones(n, dtype=bool)
+        self._ones.flags.writeable = False
         self._moves = np.zeros(n, dtype=np.int64)
         self._done = np.zeros(n, dtype=bool)
 
@@ -140,11 +141,9 @@ class RobotVectorEnv(VectorEnv):
         return rng
 
     def _infos(self, x: np.ndarray, y: np.ndarray, h: np.ndarray) -> dict[str, Any]:
-        ones = self._ones
-        return {
-            "x": x, "_x": ones.copy(), "y": y, "_y": ones.copy(),
-            "heading": h, "_heading": ones.copy(), "t": self._moves.copy(), "_t": ones.copy(),
-        }
+        ones = self._ones  # read-only, shared by the masks
+        return {"x": x, "_x": ones, "y": y, "_y": ones, "heading": h, "_heading": ones,
+                "t": self._moves, "_t": ones}
 
     def reset(
         self, *, seed: int | list[int | None] | None = None, options: dict[str, Any] | None = None
@@ -166,10 +165,10 @@ class RobotVectorEnv(VectorEnv):
             else:
                 masters[i] = _draw_seed(self._rng(i))
         obs = np.empty(n, dtype=np.int64)
-        x, y, h = np.empty(n), np.empty(n), np.empty(n)
+        x, y, h = np.empty((3, n))
         self._core.reset(masters, obs, x, y, h)
-        self._moves[:] = 0
-        self._done[:] = False
+        self._moves = np.zeros(n, dtype=np.int64)
+        self._done = np.zeros(n, dtype=bool)
         return obs, self._infos(x, y, h)
 
     def step(
@@ -180,13 +179,14 @@ class RobotVectorEnv(VectorEnv):
         if a.shape != (n,):
             raise ValueError(f"RobotVectorEnv.step: actions of shape {a.shape}, expected ({n},)")
         obs = np.empty(n, dtype=np.int64)
-        rew = np.empty(n, dtype=np.float64)
         trunc = np.empty(n, dtype=bool)
-        x, y, h = np.empty(n), np.empty(n), np.empty(n)
+        rew, x, y, h = np.empty((4, n))
         count = self._core.step(a, self._pending, obs, rew, trunc, x, y, h)
-        self._moves = np.where(self._done, 0, self._moves + 1)
-        self._done = trunc.copy()
+        moves = self._moves + 1
+        moves[self._done] = 0
+        self._moves = moves
+        self._done = trunc
         if count:
             for i in np.flatnonzero(trunc):
                 self._pending[i] = _draw_seed(self._rng(int(i)))
-        return obs, rew, np.zeros(n, dtype=bool), trunc, self._infos(x, y, h)
+        return obs, rew, np.zeros(n, dtype=bool), trunc.copy(), self._infos(x, y, h)

@@ -167,10 +167,16 @@ impl RobotCore {
 
     /// Puts the robot at its start with the world stream of learning trial 0 of `master`;
     /// returns `(obs, info)`.
-    fn reset<'py>(&mut self, py: Python<'py>, master: u64) -> PyResult<(usize, Bound<'py, PyDict>)> {
-        let s = self
-            .world
-            .reset(stream_seed(master, StreamKind::World, StreamPath::Learning { trial: 0 }));
+    fn reset<'py>(
+        &mut self,
+        py: Python<'py>,
+        master: u64,
+    ) -> PyResult<(usize, Bound<'py, PyDict>)> {
+        let s = self.world.reset(stream_seed(
+            master,
+            StreamKind::World,
+            StreamPath::Learning { trial: 0 },
+        ));
         self.t = 0;
         self.path.clear();
         if self.record {
@@ -443,11 +449,7 @@ fn render_rgb(world: &RobotWorld, path: &[(f64, f64)], scale: f64) -> Image {
         let n = ((bx - ax).abs().max((by - ay).abs()).ceil() as usize).max(1);
         for i in 0..=n {
             let f = i as f64 / n as f64;
-            img.put(
-                (ax + f * (bx - ax)) as i64,
-                (ay + f * (by - ay)) as i64,
-                c,
-            );
+            img.put((ax + f * (bx - ax)) as i64, (ay + f * (by - ay)) as i64, c);
         }
     };
     for w in path.windows(2) {
@@ -520,7 +522,9 @@ fn render_ansi(world: &RobotWorld, path: &[(f64, f64)], t: u64) -> String {
     let p = world.params();
     let (cols, rows) = (40usize, 24usize);
     let cell = |x: f64, y: f64| {
-        let c = ((x / p.arena_width) * cols as f64).floor().clamp(0.0, cols as f64 - 1.0) as usize;
+        let c = ((x / p.arena_width) * cols as f64)
+            .floor()
+            .clamp(0.0, cols as f64 - 1.0) as usize;
         let r = ((1.0 - y / p.arena_height) * rows as f64)
             .floor()
             .clamp(0.0, rows as f64 - 1.0) as usize;
@@ -688,7 +692,8 @@ fn active_info(x: &Bound<'_, PyAny>, k: usize) -> PyResult<f64> {
 #[pyfunction]
 fn local_active_info(x: &Bound<'_, PyAny>, k: usize) -> PyResult<Vec<f64>> {
     let d = data(x, "series")?;
-    with_one!(d, |r| info::local_active_information(&r, k).map_err(value_error))
+    with_one!(d, |r| info::local_active_information(&r, k)
+        .map_err(value_error))
 }
 
 #[pyfunction]
@@ -700,7 +705,8 @@ fn excess_entropy(x: &Bound<'_, PyAny>, k: usize) -> PyResult<f64> {
 #[pyfunction]
 fn mutual_info(x: &Bound<'_, PyAny>, y: &Bound<'_, PyAny>) -> PyResult<f64> {
     let (a, b) = (data(x, "xs")?, data(y, "ys")?);
-    with_two!(a, b, |p, q| info::mutual_information(&p, &q).map_err(value_error))
+    with_two!(a, b, |p, q| info::mutual_information(&p, &q)
+        .map_err(value_error))
 }
 
 #[pyfunction]
@@ -714,13 +720,19 @@ fn local_mutual_info(x: &Bound<'_, PyAny>, y: &Bound<'_, PyAny>) -> PyResult<Vec
 #[pyfunction]
 fn conditional_entropy(x: &Bound<'_, PyAny>, y: &Bound<'_, PyAny>) -> PyResult<f64> {
     let (a, b) = (data(x, "xs")?, data(y, "ys")?);
-    with_two!(a, b, |p, q| info::conditional_entropy(&p, &q).map_err(value_error))
+    with_two!(a, b, |p, q| info::conditional_entropy(&p, &q)
+        .map_err(value_error))
 }
 
 #[pyfunction]
-fn transfer_entropy(source: &Bound<'_, PyAny>, target: &Bound<'_, PyAny>, k: usize) -> PyResult<f64> {
+fn transfer_entropy(
+    source: &Bound<'_, PyAny>,
+    target: &Bound<'_, PyAny>,
+    k: usize,
+) -> PyResult<f64> {
     let (a, b) = (data(source, "source")?, data(target, "target")?);
-    with_two!(a, b, |p, q| info::transfer_entropy(&p, &q, k).map_err(value_error))
+    with_two!(a, b, |p, q| info::transfer_entropy(&p, &q, k)
+        .map_err(value_error))
 }
 
 #[pyfunction]
@@ -865,7 +877,10 @@ fn reproduce_json(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<Str
             m.insert("spec".into(), json!(p.record.policy.robot_spec()));
             for x in Measure::ALL {
                 let e = p.evaluation.estimate(x);
-                m.insert(format!("{}_first", x.key()), json!(p.evaluation.first().get(x)));
+                m.insert(
+                    format!("{}_first", x.key()),
+                    json!(p.evaluation.first().get(x)),
+                );
                 m.insert(format!("{}_mean", x.key()), json!(e.mean));
                 m.insert(format!("{}_ci95", x.key()), json!(e.half_width()));
             }
