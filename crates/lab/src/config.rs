@@ -10,6 +10,19 @@ use entrobot_sim::{
 };
 use serde::{Deserialize, Serialize};
 
+/// Which policies of a learning trial are evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum EvaluatedPolicies {
+    /// Every policy of the history (SPEC §6, the paper's protocol).
+    #[default]
+    History,
+    /// The policy in effect at every learning-time checkpoint (moves 0, 10, 20, …) and the
+    /// final policy: for learners whose greedy policy changes far more often than the
+    /// paper's. Their runs use the streams of `(trial, checkpoint, run)`.
+    Checkpoints,
+}
+
 /// The frozen-policy evaluation protocol (SPEC §6), the `[evaluation]` section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -18,6 +31,8 @@ pub struct EvaluationParams {
     pub runs: u64,
     /// Moves per run.
     pub moves: u64,
+    /// Which policies are evaluated.
+    pub policies: EvaluatedPolicies,
 }
 
 impl Default for EvaluationParams {
@@ -25,6 +40,7 @@ impl Default for EvaluationParams {
         EvaluationParams {
             runs: 100,
             moves: 200,
+            policies: EvaluatedPolicies::History,
         }
     }
 }
@@ -204,6 +220,7 @@ episode_length = {el}         # move t explores when t mod episode_length == 0
 [evaluation]
 runs = {er}                # frozen runs per policy (1 = the paper's protocol)
 moves = {ev}               # moves per run
+policies = \"{ep}\"       # evaluate every policy of the \"history\", or the one in effect at \"checkpoints\" (every 10 moves, and the final one)
 ",
             seed = self.seed,
             aw = fmt_f64(w.arena_width),
@@ -222,6 +239,10 @@ moves = {ev}               # moves per run
             learner = learner_section(&self.learner),
             er = self.evaluation.runs,
             ev = self.evaluation.moves,
+            ep = match self.evaluation.policies {
+                EvaluatedPolicies::History => "history",
+                EvaluatedPolicies::Checkpoints => "checkpoints",
+            },
         );
         s
     }

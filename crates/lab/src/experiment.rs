@@ -5,13 +5,13 @@
 use std::time::Instant;
 
 use entrobot_sim::{
-    AnyLearner, Environment, Policy, PolicyRecord, Pose, RobotWorld, RolloutStep, SensorState,
-    StreamKind, StreamPath, learner::LearningTrial, rollout, run_learning_trial, stream,
-    stream_seed,
+    AnyLearner, Environment, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld, RolloutStep,
+    SensorState, StreamKind, StreamPath, learner::LearningTrial, rollout, run_learning_trial,
+    stream, stream_seed,
 };
 use rayon::prelude::*;
 
-use crate::config::ExperimentConfig;
+use crate::config::{EvaluatedPolicies, ExperimentConfig};
 use crate::findings::{self, Finding, PolicyPoint};
 use crate::measures::{
     Measure, Prediction, RunCounts, RunMeasures, SequenceMeasure, SequenceMeasures, predict,
@@ -57,11 +57,7 @@ pub fn evaluation_run(
     run: u64,
     on_step: impl FnMut(RolloutStep<Pose>),
 ) {
-    let path = StreamPath::Evaluation {
-        trial,
-        policy: number,
-        run,
-    };
+    let path = evaluation_path(config, trial, number, run);
     let mut agent = stream(config.seed, StreamKind::Agent, path);
     rollout(
         world,
@@ -71,6 +67,63 @@ pub fn evaluation_run(
         config.evaluation.moves,
         on_step,
     );
+}
+
+/// Learning-time checkpoints are this many moves apart.
+pub const CHECKPOINT_EVERY: u64 = 10;
+
+/// The learning-time checkpoints of a trial of `moves` moves: `0, 10, 20, …` below `moves`.
+pub fn checkpoints(moves: u64) -> Vec<u64> {
+    (0..moves).step_by(CHECKPOINT_EVERY as usize).collect()
+}
+
+/// The streams of evaluation run `run` of policy `number` of trial `trial`: indexed by the
+/// policy's number in the history, or by its checkpoint when `config` evaluates at
+/// checkpoints.
+pub fn evaluation_path(config: &ExperimentConfig, trial: u64, number: u64, run: u64) -> StreamPath {
+    match config.evaluation.policies {
+        EvaluatedPolicies::History => StreamPath::Evaluation {
+            trial,
+            policy: number,
+            run,
+        },
+        EvaluatedPolicies::Checkpoints => StreamPath::Checkpoint {
+            trial,
+            checkpoint: number,
+            run,
+        },
+    }
+}
+
+/// The policies of `history` that `config` evaluates, as records numbered from 1: the
+/// history itself, or one record per checkpoint (first move = the checkpoint, `T` = moves to
+/// the next) holding the policy in effect there, and the final policy (first move = the
+/// trial length, `T = 0`).
+pub fn evaluated_records(config: &ExperimentConfig, history: &PolicyHistory) -> Vec<PolicyRecord> {
+    match config.evaluation.policies {
+        EvaluatedPolicies::History => history.records.clone(),
+        EvaluatedPolicies::Checkpoints => {
+            let moves = config.learning.moves;
+            let points = checkpoints(moves);
+            let mut out: Vec<PolicyRecord> = points
+                .iter()
+                .enumerate()
+                .map(|(i, &t)| PolicyRecord {
+                    number: i + 1,
+                    first_move: t,
+                    moves: points.get(i + 1).copied().unwrap_or(moves) - t,
+                    policy: history.at(t).policy.clone(),
+                })
+                .collect();
+            out.push(PolicyRecord {
+                number: points.len() + 1,
+                first_move: moves,
+                moves: 0,
+                policy: history.last().policy.clone(),
+            });
+            out
+        }
+    }
 }
 
 /// Counts of one frozen run (keeping its sequences if `sequences`).
@@ -242,7 +295,7 @@ pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool)
     let t0 = Instant::now();
     let learning = learning_trial(config, trial);
     let t1 = Instant::now();
-    let records = &learning.history.records;
+    let records = &evaluated_records(config, &learning.history);
     let inputs: Vec<(u64, &Policy)> = records
         .iter()
         .map(|r| (r.number as u64, &r.policy))

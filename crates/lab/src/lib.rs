@@ -27,7 +27,7 @@ pub mod stats;
 pub mod study;
 pub mod tables;
 
-pub use config::{ConfigError, EvaluationParams, ExperimentConfig};
+pub use config::{ConfigError, EvaluatedPolicies, EvaluationParams, ExperimentConfig};
 pub use experiment::{Reproduction, reproduce};
 pub use findings::{Finding, PolicyPoint};
 pub use measures::{

@@ -131,7 +131,7 @@ pub struct LearnerParams {
     /// absent (the default); `q-learning`, `sarsa`: default 0.1.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub alpha: Option<f64>,
-    /// Discount in [0, 1]. `monte-carlo`: default 1; `q-learning`, `sarsa`: default 0.9.
+    /// Discount in [0, 1] of `monte-carlo`, `q-learning` and `sarsa` (default 0.9).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gamma: Option<f64>,
     /// Every kind: the exploration schedule (default `paper`).
@@ -151,8 +151,8 @@ pub struct LearnerParams {
 
 /// Default step size of the TD learners.
 pub const DEFAULT_TD_ALPHA: f64 = 0.1;
-/// Default discount of the TD learners.
-pub const DEFAULT_TD_GAMMA: f64 = 0.9;
+/// Default discount of the learners that discount (Monte Carlo, Q-learning, SARSA).
+pub const DEFAULT_GAMMA: f64 = 0.9;
 /// Default ε of ε-greedy exploration.
 pub const DEFAULT_EPSILON: f64 = 0.1;
 
@@ -305,12 +305,10 @@ impl LearnerParams {
         }
     }
 
-    /// The discount for this kind.
+    /// The discount for this kind: 0.9 for every learner that has one (the paper's learner
+    /// has none: its return is the immediate reward).
     pub fn gamma_or_default(&self) -> f64 {
-        match self.kind {
-            LearnerKind::QLearning | LearnerKind::Sarsa => self.gamma.unwrap_or(DEFAULT_TD_GAMMA),
-            _ => self.gamma.unwrap_or(1.0),
-        }
+        self.gamma.unwrap_or(DEFAULT_GAMMA)
     }
 
     /// The exploration schedule, with its ε and decay.
@@ -629,6 +627,12 @@ impl PolicyHistory {
     pub fn number_at(&self, t: u64) -> usize {
         let i = self.records.partition_point(|r| r.first_move <= t);
         self.records[i.max(1) - 1].number
+    }
+
+    /// The policy record in effect at move `t`.
+    pub fn at(&self, t: u64) -> &PolicyRecord {
+        let i = self.records.partition_point(|r| r.first_move <= t);
+        &self.records[i.max(1) - 1]
     }
 
     /// The final policy (the learner's policy after the last move).

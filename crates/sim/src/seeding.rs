@@ -38,6 +38,17 @@ pub enum StreamPath {
         /// Run index, from 0.
         run: u64,
     },
+    /// Evaluation run `run` of the policy in effect at checkpoint `checkpoint` (its index,
+    /// from 1; the final policy is the last) of trial `trial`, when evaluation happens at
+    /// learning-time checkpoints rather than at every policy change.
+    Checkpoint {
+        /// Trial index.
+        trial: u64,
+        /// Checkpoint index.
+        checkpoint: u64,
+        /// Run index, from 0.
+        run: u64,
+    },
 }
 
 #[inline]
@@ -57,6 +68,11 @@ pub fn stream_seed(master: u64, kind: StreamKind, path: StreamPath) -> u64 {
     let (path_tag, indices): (u64, [u64; 3]) = match path {
         StreamPath::Learning { trial } => (1, [trial, 0, 0]),
         StreamPath::Evaluation { trial, policy, run } => (2, [trial, policy, run]),
+        StreamPath::Checkpoint {
+            trial,
+            checkpoint,
+            run,
+        } => (3, [trial, checkpoint, run]),
     };
     let mut h = splitmix64(master);
     for x in [kind_tag, path_tag, indices[0], indices[1], indices[2]] {
@@ -85,6 +101,12 @@ mod tests {
                         for run in 0..4 {
                             let p = StreamPath::Evaluation { trial, policy, run };
                             assert!(seen.insert(stream_seed(master, kind, p)));
+                            let c = StreamPath::Checkpoint {
+                                trial,
+                                checkpoint: policy,
+                                run,
+                            };
+                            assert!(seen.insert(stream_seed(master, kind, c)));
                         }
                     }
                 }

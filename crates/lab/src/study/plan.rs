@@ -226,6 +226,9 @@ pub fn parse_plan(
     }
 
     let keys: Vec<String> = points[0].params.iter().map(|p| p.key.clone()).collect();
+    // Without a [figure] table, a sweep over non-numeric values (learner kinds, say) simply
+    // has no figure; a [figure] whose x is not numeric is an error.
+    let explicit_figure = file.figure.is_some();
     let figure = {
         let f = file.figure.unwrap_or(FigureFile {
             x: None,
@@ -249,10 +252,10 @@ pub fn parse_plan(
             c.iter()
                 .any(|(k, v)| k == &x && (v.is_integer() || v.is_float()))
         });
-        if !numeric {
+        if !numeric && explicit_figure {
             return Err(err(format!("figure.x: {x} must take numeric values")));
         }
-        Some(FigureSpec { x, measure })
+        numeric.then_some(FigureSpec { x, measure })
     };
     Ok(Plan {
         job: Job {

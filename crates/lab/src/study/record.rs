@@ -40,6 +40,9 @@ pub struct TrialRecord {
     pub trial: u64,
     /// The first move of the final policy.
     pub settle_move: u64,
+    /// The number of policies in the learning history (with checkpoint evaluation, the
+    /// evaluated `policies` are the checkpoints instead).
+    pub history_len: usize,
     /// The final policy as a robot specification (`entrobot evaluate --policy`).
     pub final_policy: String,
     /// Whether the trial tells the paper's story ([`paper_like`]).
@@ -65,6 +68,7 @@ impl TrialRecord {
             point,
             trial,
             settle_move: rep.learning.history.last().first_move,
+            history_len: records.len(),
             final_policy: rep.learning.history.last().policy.robot_spec(),
             paper_like: paper_like(records),
             findings,
@@ -79,9 +83,9 @@ impl TrialRecord {
         }
     }
 
-    /// The number of policies in the history.
+    /// The number of policies in the learning history.
     pub fn n_policies(&self) -> usize {
-        self.policies.len()
+        self.history_len
     }
 
     /// The final policy's summary.
@@ -101,7 +105,7 @@ pub fn policy_at(policies: &[PolicySummary], t: u64) -> usize {
 /// The learning-time checkpoints of a trial of `moves` moves: every 10 moves below it
 /// (`0, 10, …, 500` for 502 moves).
 pub fn checkpoints(moves: u64) -> Vec<u64> {
-    (0..moves).step_by(10).collect()
+    crate::experiment::checkpoints(moves)
 }
 
 const NONE: usize = 0;
@@ -402,7 +406,11 @@ mod tests {
     #[test]
     fn settle_move_is_the_final_policys_first_move() {
         let config = ExperimentConfig {
-            evaluation: crate::config::EvaluationParams { runs: 2, moves: 50 },
+            evaluation: crate::config::EvaluationParams {
+                runs: 2,
+                moves: 50,
+                ..Default::default()
+            },
             ..ExperimentConfig::default()
         };
         let r = TrialRecord::run(&config, 0, 0, 0);
@@ -420,6 +428,7 @@ mod tests {
             point: 0,
             trial: 3,
             settle_move: 92,
+            history_len: 8,
             final_policy: "0=F".into(),
             paper_like: false,
             findings: [Some(true), Some(false), None, None, None, None, None],

@@ -44,3 +44,43 @@ fn paper_protocol_with_one_run_has_no_intervals() {
     }
     assert_eq!(rep.findings.len(), 7);
 }
+
+#[test]
+fn checkpoint_evaluation_evaluates_the_policy_in_effect_every_10_moves() {
+    use entrobot_lab::EvaluatedPolicies;
+    use entrobot_sim::{LearnerKind, LearnerParams};
+    let mut c = ExperimentConfig::default();
+    c.evaluation.runs = 3;
+    c.evaluation.policies = EvaluatedPolicies::Checkpoints;
+    c.learner = LearnerParams::of_kind(LearnerKind::QLearning).resolved();
+    let rep = reproduce(&c, 2);
+    // Moves 0, 10, …, 500 and the final policy.
+    assert_eq!(rep.policies.len(), 51 + 1);
+    let t: u64 = rep.policies.iter().map(|p| p.record.moves).sum();
+    assert_eq!(t, 502);
+    for (i, p) in rep.policies[..51].iter().enumerate() {
+        assert_eq!(p.record.first_move, 10 * i as u64);
+        assert_eq!(p.record.number, i + 1);
+        assert_eq!(
+            p.record.policy,
+            rep.learning.history.at(p.record.first_move).policy
+        );
+    }
+    let last = rep.policies.last().unwrap();
+    assert_eq!(last.record.policy, rep.learning.history.last().policy);
+    assert_eq!(rep.findings.len(), 7);
+    // The paper learner's history mode is untouched by the option's existence.
+    let mut h = c.clone();
+    h.evaluation.policies = EvaluatedPolicies::History;
+    let rep_h = reproduce(&h, 2);
+    assert_eq!(rep_h.policies.len(), rep_h.learning.history.records.len());
+    // Checkpoint runs draw from their own streams: policy 1 is all-RAND in both modes, yet
+    // its runs differ.
+    assert!(
+        rep.policies[0].record.policy.is_random() && rep_h.policies[0].record.policy.is_random()
+    );
+    assert_ne!(
+        rep.policies[0].evaluation.runs,
+        rep_h.policies[0].evaluation.runs
+    );
+}
