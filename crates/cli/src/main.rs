@@ -68,15 +68,15 @@ struct ConfigFile {
 }
 
 #[derive(Args, Debug)]
-struct LearnerFlag {
+pub(crate) struct LearnerFlag {
     /// The learner: paper, monte-carlo, q-learning or sarsa (its keys come from the
     /// configuration's [learner] section; see `entrobot config --learner NAME`).
     #[arg(long, value_name = "NAME", value_parser = parse_learner)]
-    learner: Option<LearnerKind>,
+    pub(crate) learner: Option<LearnerKind>,
 }
 
 impl LearnerFlag {
-    fn apply(&self, config: &mut ExperimentConfig) {
+    pub(crate) fn apply(&self, config: &mut ExperimentConfig) {
         if let Some(kind) = self.learner {
             config.learner.kind = kind;
         }

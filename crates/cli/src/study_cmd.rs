@@ -36,6 +36,8 @@ pub struct StudyArgs {
     #[arg(long)]
     seed: Option<u64>,
     #[command(flatten)]
+    learner: crate::LearnerFlag,
+    #[command(flatten)]
     common: Common,
 }
 
@@ -53,6 +55,8 @@ pub struct SweepArgs {
     /// Master seed of every point (unless the plan sweeps `seed`).
     #[arg(long)]
     seed: Option<u64>,
+    #[command(flatten)]
+    learner: crate::LearnerFlag,
     #[command(flatten)]
     common: Common,
 }
@@ -324,9 +328,10 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
                 || a.trials.is_some()
                 || a.runs.is_some()
                 || a.seed.is_some()
+                || a.learner.learner.is_some()
             {
                 bail!(
-                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs or --seed",
+                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs, --seed or --learner",
                     dir.display()
                 );
             }
@@ -341,6 +346,7 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
                 if !keep_runs {
                     c.evaluation.runs = a.runs.unwrap_or(20);
                 }
+                a.learner.apply(c);
             })?;
             Ok(new_run(
                 Job::study(config, a.trials.unwrap_or(1000)),
@@ -363,9 +369,14 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
 pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let prepared = match &a.common.resume {
         Some(dir) => {
-            if a.plan.is_some() || a.config.is_some() || a.trials.is_some() || a.seed.is_some() {
+            if a.plan.is_some()
+                || a.config.is_some()
+                || a.trials.is_some()
+                || a.seed.is_some()
+                || a.learner.learner.is_some()
+            {
                 bail!(
-                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials or --seed",
+                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials, --seed or --learner",
                     dir.display()
                 );
             }
@@ -391,6 +402,16 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
                 }
                 None => toml::Table::new(),
             };
+            let mut base = base;
+            if let Some(kind) = a.learner.learner {
+                // Under the plan: a plan that sweeps learner.kind still sets it per point.
+                study::set_dotted(
+                    &mut base,
+                    "learner.kind",
+                    toml::Value::String(kind.name().into()),
+                )
+                .map_err(anyhow::Error::msg)?;
+            }
             let plan = study::parse_plan(
                 &text,
                 &plan_path.display().to_string(),

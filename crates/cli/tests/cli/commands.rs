@@ -194,3 +194,47 @@ fn the_manifest_records_the_learner_with_every_key() {
     assert_eq!(l["gamma"], 0.9);
     assert_eq!(l["exploration"], "paper");
 }
+
+#[test]
+fn study_and_sweep_take_the_learner() {
+    let dir = tempfile::tempdir().unwrap();
+    let base = dir.path().join("base.toml");
+    std::fs::write(
+        &base,
+        "[evaluation]\nruns = 2\npolicies = \"checkpoints\"\n",
+    )
+    .unwrap();
+    let out = dir.path().join("q");
+    ok(&[
+        "study",
+        "--config",
+        base.to_str().unwrap(),
+        "--learner",
+        "q-learning",
+        "--trials",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let text = m.to_string();
+    assert!(text.contains("\"q-learning\""), "{text}");
+    assert!(text.contains("\"checkpoints\""));
+    // The learner comparison plan runs (with few trials) and reports every learner.
+    let plan =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/learners.toml");
+    let sw = dir.path().join("sw");
+    ok(&[
+        "sweep",
+        plan.to_str().unwrap(),
+        "--trials",
+        "3",
+        "--out",
+        sw.to_str().unwrap(),
+    ]);
+    let points = std::fs::read_to_string(sw.join("points.csv")).unwrap();
+    for kind in ["paper", "monte-carlo", "q-learning"] {
+        assert!(points.contains(kind), "{points}");
+    }
+}
