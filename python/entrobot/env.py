@@ -16,7 +16,6 @@ from ._config import config_json, validated
 
 #: Action letters in index order.
 ACTIONS = ("F", "L", "R", "A", "N")
-_SEED_BOUND = 2**63
 
 
 def _max_moves(caller: str, max_moves: Any, kwargs: dict[str, Any]) -> int:
@@ -33,7 +32,9 @@ def _max_moves(caller: str, max_moves: Any, kwargs: dict[str, Any]) -> int:
 
 
 def _draw_seed(rng: np.random.Generator) -> int:
-    return int(rng.integers(0, _SEED_BOUND))
+    # One raw 64-bit draw of the generator, halved to [0, 2**63): cheaper than
+    # ``rng.integers`` (it matters at every autoreset of the vector env).
+    return int(rng.bit_generator.random_raw()) >> 1
 
 
 class RobotEnv(gym.Env):
