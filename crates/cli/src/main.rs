@@ -16,6 +16,7 @@ use clap::{Args, Parser, Subcommand};
 use entrobot_info::Estimator;
 use entrobot_lab::analysis;
 use entrobot_lab::config::{ExperimentConfig, learner_section};
+use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::measures::Measure;
 use entrobot_lab::output::{Invocation, write_reproduction};
@@ -451,30 +452,7 @@ fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
     let trial = learning_trial(&config, 0);
     let history = &trial.history;
     if a.json {
-        let policies: Vec<Value> = history
-            .records
-            .iter()
-            .map(|r| {
-                let actions: Map<String, Value> = SensorState::all()
-                    .map(|s| (s.name(), json!(r.policy.robot_label(s))))
-                    .collect();
-                json!({
-                    "number": r.number,
-                    "first_move": r.first_move,
-                    "moves": r.moves,
-                    "actions": actions,
-                })
-            })
-            .collect();
-        let visited: Vec<usize> = (0..trial.visited.len())
-            .filter(|&s| trial.visited[s])
-            .collect();
-        let doc = json!({
-            "seed": config.seed,
-            "moves": config.learning.moves,
-            "visited_states": visited,
-            "policies": policies,
-        });
+        let doc = documents::learning_document(&config, &trial);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
         writeln!(
@@ -509,30 +487,7 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
         .expect("one policy in, one out");
     let total: u64 = eval.state_counts.iter().sum();
     if a.json {
-        let mut mean = Map::new();
-        let mut ci = Map::new();
-        for m in Measure::ALL {
-            let e = eval.estimate(m);
-            mean.insert(m.key().into(), json!(e.mean));
-            ci.insert(m.key().into(), json!(e.half_width()));
-        }
-        let freq: Map<String, Value> = SensorState::all()
-            .map(|s| {
-                (
-                    s.name(),
-                    json!(eval.state_counts[s.index()] as f64 / total as f64),
-                )
-            })
-            .collect();
-        let doc = json!({
-            "policy": policy.robot_spec(),
-            "runs": config.evaluation.runs,
-            "moves": config.evaluation.moves,
-            "seed": config.seed,
-            "mean": mean,
-            "ci95": ci,
-            "state_frequency": freq,
-        });
+        let doc = documents::evaluation_document(&config, &policy, &eval);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
         writeln!(

@@ -19,6 +19,7 @@
 pub mod analysis;
 pub mod bench;
 pub mod config;
+pub mod documents;
 pub mod experiment;
 pub mod findings;
 pub mod measures;

@@ -8,6 +8,7 @@
 use entrobot_info::{self as info, Ensemble, Estimator, Symbol};
 use entrobot_lab::analysis::{estimator_name, parse_estimator};
 use entrobot_lab::config::ExperimentConfig;
+use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::measures::Measure;
 use entrobot_sim::{
@@ -770,24 +771,6 @@ fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<
         .collect()
 }
 
-fn policy_records(history: &entrobot_sim::PolicyHistory) -> Vec<Value> {
-    history
-        .records
-        .iter()
-        .map(|r| {
-            let actions: Map<String, Value> = SensorState::all()
-                .map(|s| (s.name(), json!(r.policy.robot_label(s))))
-                .collect();
-            json!({
-                "number": r.number,
-                "first_move": r.first_move,
-                "moves": r.moves,
-                "actions": actions,
-            })
-        })
-        .collect()
-}
-
 /// One learning trial: the CLI's `learn --json` document plus every move (`steps`, the rows
 /// of learning.csv).
 #[pyfunction]
@@ -795,15 +778,10 @@ fn learn(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<String> {
     let config = config_of(config_json, "learn")?;
     let doc = py.detach(|| {
         let t = learning_trial(&config, trial);
-        let visited: Vec<usize> = (0..t.visited.len()).filter(|&s| t.visited[s]).collect();
-        json!({
-            "seed": config.seed,
-            "trial": trial,
-            "moves": config.learning.moves,
-            "visited_states": visited,
-            "policies": policy_records(&t.history),
-            "steps": step_records(&t),
-        })
+        let mut doc = documents::learning_document(&config, &t);
+        doc["trial"] = json!(trial);
+        doc["steps"] = json!(step_records(&t));
+        doc
     });
     serde_json::to_string(&doc).map_err(value_error)
 }
@@ -817,22 +795,6 @@ fn evaluate(py: Python<'_>, policy: &str, config_json: &str) -> PyResult<String>
         let eval = evaluate_policies(&config, 0, &[(0, &policy)])
             .pop()
             .expect("one policy in, one out");
-        let total: u64 = eval.state_counts.iter().sum();
-        let mut mean = Map::new();
-        let mut ci = Map::new();
-        for m in Measure::ALL {
-            let e = eval.estimate(m);
-            mean.insert(m.key().into(), json!(e.mean));
-            ci.insert(m.key().into(), json!(e.half_width()));
-        }
-        let freq: Map<String, Value> = SensorState::all()
-            .map(|s| {
-                (
-                    s.name(),
-                    json!(eval.state_counts[s.index()] as f64 / total as f64),
-                )
-            })
-            .collect();
         let runs: Vec<Value> = eval
             .runs
             .iter()
@@ -846,16 +808,9 @@ fn evaluate(py: Python<'_>, policy: &str, config_json: &str) -> PyResult<String>
                 Value::Object(m)
             })
             .collect();
-        json!({
-            "policy": policy.robot_spec(),
-            "runs": config.evaluation.runs,
-            "moves": config.evaluation.moves,
-            "seed": config.seed,
-            "mean": mean,
-            "ci95": ci,
-            "state_frequency": freq,
-            "run_measures": runs,
-        })
+        let mut doc = documents::evaluation_document(&config, &policy, &eval);
+        doc["run_measures"] = json!(runs);
+        doc
     });
     serde_json::to_string(&doc).map_err(value_error)
 }
@@ -900,7 +855,7 @@ fn reproduce_json(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<Str
             "config": serde_json::to_value(&rep.config).unwrap_or(Value::Null),
             "seed": rep.config.seed,
             "trial": rep.trial,
-            "policies": policy_records(&rep.learning.history),
+            "policies": documents::policy_records(&rep.learning.history),
             "summary": summary,
             "runs": runs,
             "learning": step_records(&rep.learning),
