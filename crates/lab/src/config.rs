@@ -5,9 +5,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use entrobot_sim::learner::DEFAULT_EPSILON;
-use entrobot_sim::{
-    Explorer, ForwardStop, LearnerKind, LearnerParams, LearningParams, ParamError, WorldParams,
-};
+use entrobot_sim::{Explorer, LearnerKind, LearnerParams, LearningParams, ParamError, WorldParams};
 use serde::{Deserialize, Serialize};
 
 /// Which policies of a learning trial are evaluated.
@@ -185,10 +183,7 @@ impl ExperimentConfig {
             Some(v) => format!("{key} = {}\n", fmt_f64(v)),
             None => format!("# {key} = {}          # unset: {what}\n", fmt_f64(0.0)),
         };
-        let stop = match w.forward_stop {
-            ForwardStop::First => "first",
-            ForwardStop::Both => "both",
-        };
+        let stop = kebab(&w.forward_stop);
         let mut s = String::new();
         let _ = write!(
             s,
@@ -239,10 +234,7 @@ policies = \"{ep}\"       # evaluate every policy of the \"history\", or the one
             learner = learner_section(&self.learner),
             er = self.evaluation.runs,
             ev = self.evaluation.moves,
-            ep = match self.evaluation.policies {
-                EvaluatedPolicies::History => "history",
-                EvaluatedPolicies::Checkpoints => "checkpoints",
-            },
+            ep = kebab(&self.evaluation.policies),
         );
         s
     }
@@ -251,12 +243,6 @@ policies = \"{ep}\"       # evaluate every policy of the \"history\", or the one
 /// The `[learner]` section for `params`' kind as commented TOML: every key of that kind,
 /// with its value (or, where unset, its default in a comment).
 pub fn learner_section(params: &LearnerParams) -> String {
-    fn kebab<T: Serialize>(v: &T) -> String {
-        serde_json::to_value(v)
-            .ok()
-            .and_then(|v| v.as_str().map(str::to_string))
-            .unwrap_or_default()
-    }
     let kind = params.kind;
     let what = match kind {
         LearnerKind::Paper => {
@@ -334,6 +320,15 @@ pub fn learner_section(params: &LearnerParams) -> String {
     s
 }
 
+/// The name a unit-variant enum takes in the configuration (its serde name, e.g.
+/// `"every-move"`).
+fn kebab<T: Serialize>(v: &T) -> String {
+    serde_json::to_value(v)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_default()
+}
+
 /// A float as TOML: always with a decimal point, shortest round-trip digits.
 fn fmt_f64(v: f64) -> String {
     let s = format!("{v:?}");
@@ -347,6 +342,7 @@ fn fmt_f64(v: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use entrobot_sim::ForwardStop;
 
     #[test]
     fn commented_default_reads_back() {

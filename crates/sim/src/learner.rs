@@ -625,8 +625,7 @@ impl PolicyHistory {
     /// The number of the policy in effect at move `t` (the last one whose first move is at
     /// most `t`).
     pub fn number_at(&self, t: u64) -> usize {
-        let i = self.records.partition_point(|r| r.first_move <= t);
-        self.records[i.max(1) - 1].number
+        self.at(t).number
     }
 
     /// The policy record in effect at move `t`.
