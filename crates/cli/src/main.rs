@@ -170,9 +170,13 @@ struct BenchArgs {
     config: ConfigFile,
     #[command(flatten)]
     learner: LearnerFlag,
-    /// Moves per measurement.
+    /// Moves per measurement of each loop (evaluation in 5 parts; learning in trials of
+    /// --learning-moves).
     #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     moves: u64,
+    /// Moves per learning trial (trials 0, 1, … are run until --moves moves were learned).
+    #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    learning_moves: u64,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -524,20 +528,47 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
     let config = load(&a.config, |c| a.learner.apply(c))?;
     let learned = learning_trial(&config, 0).history.last().policy.clone();
     let random = Policy::random(SensorState::COUNT);
+    // Every figure is the median of several timed parts, so that one slow part (another
+    // process taking the core) does not decide it.
+    let median = |mut rates: Vec<f64>| {
+        rates.sort_by(f64::total_cmp);
+        rates[rates.len() / 2]
+    };
+    const PARTS: u64 = 5;
+    let part = a.moves.div_ceil(PARTS);
     let rate = |policy: &Policy| {
         // A short warm-up, then the measurement.
-        entrobot_lab::bench::evaluation_loop(&config, policy, a.moves / 20 + 1);
-        let t = Instant::now();
-        let (moves, _) = entrobot_lab::bench::evaluation_loop(&config, policy, a.moves);
-        moves as f64 / t.elapsed().as_secs_f64()
+        entrobot_lab::bench::evaluation_loop(&config, policy, part / 20 + 1);
+        median(
+            (0..PARTS)
+                .map(|_| {
+                    let t = Instant::now();
+                    let (moves, _) = entrobot_lab::bench::evaluation_loop(&config, policy, part);
+                    moves as f64 / t.elapsed().as_secs_f64()
+                })
+                .collect(),
+        )
     };
     let random_rate = rate(&random);
     let learned_rate = rate(&learned);
-    // A learning trial of the configured learner, as long as the measurement.
-    entrobot_lab::bench::learning_loop(&config, a.moves / 20 + 1);
-    let t = Instant::now();
-    let policies = entrobot_lab::bench::learning_loop(&config, a.moves);
-    let learning_rate = a.moves as f64 / t.elapsed().as_secs_f64();
+    // Learning trials of the configured learner, each with its own streams.
+    let trials = a.moves.div_ceil(a.learning_moves);
+    entrobot_lab::bench::learning_loop(&config, a.learning_moves / 20 + 1, trials);
+    let mut policies = 0;
+    let learning_rate = median(
+        (0..trials)
+            .map(|trial| {
+                let t = Instant::now();
+                let n = entrobot_lab::bench::learning_loop(&config, a.learning_moves, trial);
+                let rate = a.learning_moves as f64 / t.elapsed().as_secs_f64();
+                if trial == 0 {
+                    policies = n;
+                }
+                rate
+            })
+            .collect(),
+    );
+    let ratio = learning_rate / random_rate;
     if a.json {
         writeln!(
             out,
@@ -547,12 +578,15 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
                 "learned_moves_per_s": learned_rate,
                 "learner": config.learner.kind.name(),
                 "learning_moves_per_s": learning_rate,
+                "learning_trial_moves": a.learning_moves,
+                "learning_trials": trials,
+                "learning_over_random_evaluation": ratio,
             }))?
         )?;
     } else {
         writeln!(
             out,
-            "frozen-policy evaluation loop, one thread, {} moves each:",
+            "frozen-policy evaluation loop, one thread, {} moves in {PARTS} parts (median part):",
             a.moves
         )?;
         writeln!(
@@ -568,9 +602,13 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
         )?;
         writeln!(
             out,
-            "learning trial of {} moves, learner {}: {:>8.1} M moves/s ({policies} policies)",
-            a.moves,
+            "learning trials of {} moves, learner {}, {trials} trials (median trial):",
+            a.learning_moves,
             config.learner.kind.name(),
+        )?;
+        writeln!(
+            out,
+            "                  {:>8.1} M moves/s   ({ratio:.2}x the random-policy loop; {policies} policies in trial 0)",
             learning_rate / 1e6
         )?;
     }

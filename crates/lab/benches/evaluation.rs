@@ -1,11 +1,12 @@
-//! Criterion benchmarks of the frozen-policy evaluation loop (the loop `entrobot bench`
-//! times) and of a whole default reproduction.
+//! Criterion benchmarks of the frozen-policy evaluation loop and of a learning trial of
+//! 10^6 moves per learner (the loops `entrobot bench` times), and of a whole default
+//! reproduction.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use entrobot_lab::ExperimentConfig;
-use entrobot_lab::bench::evaluation_loop;
+use entrobot_lab::bench::{evaluation_loop, learning_loop};
 use entrobot_lab::experiment::{learning_trial, reproduce};
-use entrobot_sim::Policy;
+use entrobot_sim::{LearnerKind, LearnerParams, Policy};
 
 fn evaluation(c: &mut Criterion) {
     let config = ExperimentConfig::default();
@@ -22,6 +23,20 @@ fn evaluation(c: &mut Criterion) {
     g.finish();
 }
 
+fn learning(c: &mut Criterion) {
+    let moves = 1_000_000;
+    let mut g = c.benchmark_group("learning_trial");
+    g.throughput(Throughput::Elements(moves));
+    for kind in LearnerKind::ALL {
+        let config = ExperimentConfig {
+            learner: LearnerParams::of_kind(kind),
+            ..ExperimentConfig::default()
+        };
+        g.bench_function(kind.name(), |b| b.iter(|| learning_loop(&config, moves, 0)));
+    }
+    g.finish();
+}
+
 fn whole_reproduction(c: &mut Criterion) {
     let config = ExperimentConfig::default();
     c.bench_function("reproduce_default", |b| b.iter(|| reproduce(&config, 0)));
@@ -30,6 +45,6 @@ fn whole_reproduction(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = evaluation, whole_reproduction
+    targets = evaluation, learning, whole_reproduction
 }
 criterion_main!(benches);

@@ -8,8 +8,7 @@ use entrobot_sim::Policy;
 
 use crate::config::ExperimentConfig;
 use entrobot_sim::{
-    AnyLearner, Environment, LearningParams, StreamKind, StreamPath, drive_learning_trial, stream,
-    stream_seed,
+    AnyLearner, Environment, LearningParams, StreamKind, StreamPath, stream, stream_seed,
 };
 
 use crate::experiment::{evaluation_run, world};
@@ -28,9 +27,9 @@ pub fn evaluation_loop(config: &ExperimentConfig, policy: &Policy, moves: u64) -
     (runs * per_run, black_box(total))
 }
 
-/// Runs one learning trial of `moves` moves with `config`'s learner (trial 0's streams),
+/// Runs learning trial `trial` (its streams) for `moves` moves with `config`'s learner,
 /// keeping no per-move record; returns the number of policies it went through.
-pub fn learning_loop(config: &ExperimentConfig, moves: u64) -> usize {
+pub fn learning_loop(config: &ExperimentConfig, moves: u64, trial: u64) -> usize {
     let mut world = world(config);
     let learning = LearningParams {
         moves,
@@ -42,11 +41,10 @@ pub fn learning_loop(config: &ExperimentConfig, moves: u64) -> usize {
         &config.learner,
         &learning,
     );
-    let path = StreamPath::Learning { trial: 0 };
+    let path = StreamPath::Learning { trial };
     let mut agent = stream(config.seed, StreamKind::Agent, path);
-    let (history, _) = drive_learning_trial(
+    let (history, _) = learner.drive(
         &mut world,
-        &mut learner,
         &learning,
         stream_seed(config.seed, StreamKind::World, path),
         &mut agent,

@@ -6,8 +6,7 @@ use std::time::Instant;
 
 use entrobot_sim::{
     AnyLearner, Environment, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld, RolloutStep,
-    SensorState, StreamKind, StreamPath, learner::LearningTrial, rollout, run_learning_trial,
-    stream, stream_seed,
+    SensorState, StreamKind, StreamPath, learner::LearningTrial, rollout, stream, stream_seed,
 };
 use rayon::prelude::*;
 
@@ -30,9 +29,8 @@ pub fn learning_trial(config: &ExperimentConfig, trial: u64) -> LearningTrial<Po
     );
     let path = StreamPath::Learning { trial };
     let mut agent = stream(config.seed, StreamKind::Agent, path);
-    run_learning_trial(
+    learner.run(
         &mut world,
-        &mut learner,
         &config.learning,
         stream_seed(config.seed, StreamKind::World, path),
         &mut agent,

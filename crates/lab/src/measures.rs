@@ -30,21 +30,33 @@ impl RewardBinning {
     /// The bin of reward `r` (rewards are never negative).
     #[inline]
     pub fn bin(self, r: f64) -> usize {
+        self.coarsen(Self::finest_bin(r))
+    }
+
+    /// The R2 bin of `r`: `⌈r⌉` for `0 ≤ r ≤ 9`, 10 above. R2 is the finest binning; R0 and
+    /// R1 are coarsenings of it ([`RewardBinning::coarsen`]), so counting R2 bins is enough
+    /// to know every binning's counts.
+    #[inline]
+    fn finest_bin(r: f64) -> usize {
         if r <= 0.0 {
-            return 0;
+            0
+        } else if r > 9.0 {
+            10
+        } else {
+            // ⌈r⌉ without a libm call: truncate, then step up unless r is an integer.
+            let k = r as usize;
+            k + (r > k as f64) as usize
         }
+    }
+
+    /// This binning's bin of a reward whose R2 bin is `r2_bin`: R0 splits `0` from `> 0`
+    /// (R2 bins 1–10), R1 splits `(0, 2]` (R2 bins 1–2) from `> 2` (R2 bins 3–10).
+    #[inline]
+    pub fn coarsen(self, r2_bin: usize) -> usize {
         match self {
-            RewardBinning::R0 => 1,
-            RewardBinning::R1 => 1 + (r > 2.0) as usize,
-            RewardBinning::R2 => {
-                // ⌈r⌉ without a libm call: truncate, then step up unless r is an integer.
-                if r > 9.0 {
-                    10
-                } else {
-                    let k = r as usize;
-                    k + (r > k as f64) as usize
-                }
-            }
+            RewardBinning::R0 => (r2_bin > 0) as usize,
+            RewardBinning::R1 => (r2_bin > 0) as usize + (r2_bin > 2) as usize,
+            RewardBinning::R2 => r2_bin,
         }
     }
 }
@@ -218,26 +230,33 @@ pub struct SequenceMeasures(pub [f64; SequenceMeasure::COUNT]);
 
 /// Counts of one run, filled move by move; with [`RunCounts::with_sequences`] it also keeps
 /// the state and action sequences for the [`SequenceMeasures`].
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct RunCounts {
-    states: [u64; SensorState::COUNT],
-    actions: [u64; Action::COUNT],
-    r0: [u64; 2],
-    r1: [u64; 3],
-    r2: [u64; 11],
+    // Joint state-action counts and R2 reward bins: every marginal and coarser binning is
+    // summed from them once per run instead of counted at every move.
+    pairs: [u64; SensorState::COUNT * Action::COUNT],
+    r2: [u64; RewardBinning::R2.bins()],
     total_reward: f64,
     sequences: Option<(Vec<u8>, Vec<u8>)>,
+}
+
+impl Default for RunCounts {
+    fn default() -> Self {
+        RunCounts {
+            pairs: [0; SensorState::COUNT * Action::COUNT],
+            r2: [0; RewardBinning::R2.bins()],
+            total_reward: 0.0,
+            sequences: None,
+        }
+    }
 }
 
 impl RunCounts {
     /// Adds one move: the state before it, its action and its reward.
     #[inline]
     pub fn push(&mut self, state: usize, action: usize, reward: f64) {
-        self.states[state] += 1;
-        self.actions[action] += 1;
-        self.r0[RewardBinning::R0.bin(reward)] += 1;
-        self.r1[RewardBinning::R1.bin(reward)] += 1;
-        self.r2[RewardBinning::R2.bin(reward)] += 1;
+        self.pairs[state * Action::COUNT + action] += 1;
+        self.r2[RewardBinning::finest_bin(reward)] += 1;
         self.total_reward += reward;
         if let Some((s, a)) = &mut self.sequences {
             s.push(state as u8);
@@ -267,10 +286,14 @@ impl RunCounts {
         let s_blocks = info::block_entropies(states, blocks).ok()?;
         for (slot, m) in out.iter_mut().zip(SequenceMeasure::ALL) {
             *slot = match m {
-                SequenceMeasure::HStateMillerMadow => info::miller_madow_entropy(&self.states),
-                SequenceMeasure::HActionMillerMadow => info::miller_madow_entropy(&self.actions),
-                SequenceMeasure::HR0MillerMadow => info::miller_madow_entropy(&self.r0),
-                SequenceMeasure::HR1MillerMadow => info::miller_madow_entropy(&self.r1),
+                SequenceMeasure::HStateMillerMadow => info::miller_madow_entropy(&self.states()),
+                SequenceMeasure::HActionMillerMadow => info::miller_madow_entropy(&self.actions()),
+                SequenceMeasure::HR0MillerMadow => {
+                    info::miller_madow_entropy(&self.rewards(RewardBinning::R0)[..2])
+                }
+                SequenceMeasure::HR1MillerMadow => {
+                    info::miller_madow_entropy(&self.rewards(RewardBinning::R1)[..3])
+                }
                 SequenceMeasure::HR2MillerMadow => info::miller_madow_entropy(&self.r2),
                 SequenceMeasure::HActionGivenState => {
                     info::conditional_entropy(actions, states).ok()?
@@ -290,18 +313,37 @@ impl RunCounts {
     }
 
     /// How often each state was the state before a move.
-    pub fn states(&self) -> &[u64; SensorState::COUNT] {
-        &self.states
+    pub fn states(&self) -> [u64; SensorState::COUNT] {
+        std::array::from_fn(|s| {
+            self.pairs[s * Action::COUNT..(s + 1) * Action::COUNT]
+                .iter()
+                .sum()
+        })
+    }
+
+    /// How often each action was taken.
+    pub fn actions(&self) -> [u64; Action::COUNT] {
+        std::array::from_fn(|a| self.pairs.iter().skip(a).step_by(Action::COUNT).sum())
+    }
+
+    /// How often a reward fell in each bin of `binning` (the first `binning.bins()` entries;
+    /// the rest are zero).
+    pub fn rewards(&self, binning: RewardBinning) -> [u64; RewardBinning::R2.bins()] {
+        let mut out = [0; RewardBinning::R2.bins()];
+        for (bin, &n) in self.r2.iter().enumerate() {
+            out[binning.coarsen(bin)] += n;
+        }
+        out
     }
 
     /// The measures of the run.
     pub fn measures(&self) -> RunMeasures {
         let mut m = RunMeasures::default();
         m.0[Measure::TotalReward.index()] = self.total_reward;
-        m.0[Measure::HState.index()] = plugin_entropy(&self.states);
-        m.0[Measure::HAction.index()] = plugin_entropy(&self.actions);
-        m.0[Measure::HR0.index()] = plugin_entropy(&self.r0);
-        m.0[Measure::HR1.index()] = plugin_entropy(&self.r1);
+        m.0[Measure::HState.index()] = plugin_entropy(&self.states());
+        m.0[Measure::HAction.index()] = plugin_entropy(&self.actions());
+        m.0[Measure::HR0.index()] = plugin_entropy(&self.rewards(RewardBinning::R0)[..2]);
+        m.0[Measure::HR1.index()] = plugin_entropy(&self.rewards(RewardBinning::R1)[..3]);
         m.0[Measure::HR2.index()] = plugin_entropy(&self.r2);
         m
     }

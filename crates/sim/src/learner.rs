@@ -314,7 +314,7 @@ impl LearnerParams {
     /// The exploration schedule, with its ε and decay.
     pub fn explorer(&self, episode_length: u64) -> Explorer {
         match self.exploration.unwrap_or_default() {
-            ExplorationKind::Paper => Explorer::Paper { episode_length },
+            ExplorationKind::Paper => Explorer::paper(episode_length),
             ExplorationKind::EpsilonGreedy => Explorer::EpsilonGreedy {
                 epsilon: self.epsilon.unwrap_or(DEFAULT_EPSILON),
                 decay: self.epsilon_decay.unwrap_or(1.0),
@@ -327,9 +327,13 @@ impl LearnerParams {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Explorer {
     /// Explore (uniform over all actions) when `t mod episode_length == 0`, else exploit.
+    /// Build it with [`Explorer::paper`].
     Paper {
         /// Moves per episode.
         episode_length: u64,
+        /// The next explore move after the last `t` asked about, so that moves asked about in
+        /// order need no division.
+        next_explore: u64,
     },
     /// With probability `ε_t = epsilon · decay^t` explore, else exploit.
     EpsilonGreedy {
@@ -341,6 +345,14 @@ pub enum Explorer {
 }
 
 impl Explorer {
+    /// The paper's schedule with episodes of `episode_length` moves (at least 1).
+    pub fn paper(episode_length: u64) -> Explorer {
+        Explorer::Paper {
+            episode_length,
+            next_explore: 0,
+        }
+    }
+
     /// The action for move `t` given the greedy action (`None` = RAND) and whether it was an
     /// explore move. Exploiting a RAND state draws uniformly too (not counted as exploring).
     /// Draws from `agent` only: the paper's schedule one draw per explore or RAND move;
@@ -354,7 +366,22 @@ impl Explorer {
         agent: &mut Stream,
     ) -> (usize, bool) {
         let explore = match self {
-            Explorer::Paper { episode_length } => t.is_multiple_of(*episode_length),
+            Explorer::Paper {
+                episode_length,
+                next_explore,
+            } => {
+                let l = *episode_length;
+                if t == *next_explore {
+                    *next_explore = t + l;
+                    true
+                } else if t < *next_explore && *next_explore - t < l {
+                    false
+                } else {
+                    // Asked out of order: `t mod l` the slow way, and resynchronise.
+                    *next_explore = t - t % l + l;
+                    t.is_multiple_of(l)
+                }
+            }
             Explorer::EpsilonGreedy { epsilon, decay } => {
                 let e = *epsilon;
                 *epsilon *= *decay;
@@ -468,6 +495,9 @@ impl LearningParams {
 #[derive(Debug, Clone)]
 pub struct PaperLearner {
     n_actions: usize,
+    // `Q(s, a)` as `value` gives it, or 0 while untried: the greedy rule only looks at
+    // positive values, so an untried action never competes.
+    q: Vec<f64>,
     sum: Vec<f64>,
     best: Vec<f64>,
     count: Vec<u64>,
@@ -483,13 +513,14 @@ impl PaperLearner {
     pub fn new(n_states: usize, n_actions: usize, update: UpdateRule) -> PaperLearner {
         PaperLearner {
             n_actions,
+            q: vec![0.0; n_states * n_actions],
             sum: vec![0.0; n_states * n_actions],
             best: vec![f64::NEG_INFINITY; n_states * n_actions],
             count: vec![0; n_states * n_actions],
             policy: Policy::random(n_states),
             update,
             estimate: ValueEstimate::Mean,
-            explorer: Explorer::Paper { episode_length: 5 },
+            explorer: Explorer::paper(5),
         }
     }
 
@@ -528,18 +559,18 @@ impl PaperLearner {
 
     /// The greedy action for `state` given the current values (SPEC §5 tie rule).
     pub fn greedy(&self, state: usize) -> Option<usize> {
-        let mut best: Option<(usize, f64)> = None;
-        for a in 0..self.n_actions {
-            if let Some(q) = self.value(state, a)
-                && q > 0.0
-                && best.is_none_or(|(_, b)| q > b)
-            {
-                best = Some((a, q));
+        let values = &self.q[state * self.n_actions..(state + 1) * self.n_actions];
+        let (mut first, mut max) = (0, 0.0);
+        for (a, &q) in values.iter().enumerate() {
+            if q > max {
+                (first, max) = (a, q);
             }
         }
-        let (first, max) = best?;
+        if max <= 0.0 {
+            return None;
+        }
         match self.policy.get(state) {
-            Some(current) if self.value(state, current) == Some(max) => Some(current),
+            Some(current) if values[current] == max => Some(current),
             _ => Some(first),
         }
     }
@@ -551,8 +582,24 @@ impl PaperLearner {
         self.sum[i] += reward;
         self.best[i] = self.best[i].max(reward);
         self.count[i] += 1;
+        let old = self.q[i];
+        self.q[i] = match self.estimate {
+            ValueEstimate::Mean => self.sum[i] / self.count[i] as f64,
+            ValueEstimate::Max => self.best[i],
+        };
         match self.update {
-            UpdateRule::EveryMove => self.reevaluate(state),
+            UpdateRule::EveryMove => {
+                // Most moves cannot change the greedy action of `state`: another action
+                // staying at most the greedy one's value (ties keep the current action), the greedy one not going down, or a
+                // RAND state whose values all stay non-positive.
+                let new = self.q[i];
+                let unchanged = match self.policy.get(state) {
+                    Some(c) if c == action => new >= old,
+                    Some(c) => new <= self.q[state * self.n_actions + c],
+                    None => new <= 0.0,
+                };
+                !unchanged && self.reevaluate(state)
+            }
             UpdateRule::OnReward if reward > 0.0 => {
                 let mut changed = false;
                 for s in 0..self.policy.n_states() {

@@ -7,9 +7,11 @@
 //! is among the maxima, else the first maximum in the order F, L, R, A, N; a state is RAND
 //! while no action in it has been tried, or while its values are all still equal.
 
+use crate::env::Environment;
 use crate::learner::{
-    Explorer, Learner, LearnerKind, LearnerParams, LearningParams, PaperLearner, Returns, Visits,
-    greedy_of,
+    Explorer, Learner, LearnerKind, LearnerParams, LearningParams, LearningStep, LearningTrial,
+    PaperLearner, PolicyHistory, Returns, Visits, drive_learning_trial, greedy_of,
+    run_learning_trial,
 };
 use crate::policy::Policy;
 use crate::seeding::Stream;
@@ -42,7 +44,7 @@ impl ValueTable {
 
     /// `max_a Q(s, a)`. The greedy action, when there is one, is always a maximum (the
     /// invariant [`ValueTable::update`] keeps), so no scan is needed then.
-    #[inline]
+    #[inline(always)]
     fn max(&self, s: usize) -> f64 {
         match self.policy.get(s) {
             Some(g) => self.q[s * self.n_actions + g],
@@ -56,24 +58,32 @@ impl ValueTable {
 
     /// Moves `Q(s, a)` towards `target` (sample mean when `alpha` is `None`), then
     /// re-evaluates the greedy action of `s`; returns whether it changed.
-    #[inline]
+    #[inline(always)]
     fn update(&mut self, s: usize, a: usize, target: f64, alpha: Option<f64>) -> bool {
         let i = s * self.n_actions + a;
-        self.count[i] += 1;
         let old = self.q[i];
         self.q[i] = match alpha {
-            None if self.count[i] == 1 => target,
-            None => old + (target - old) / self.count[i] as f64,
+            None => {
+                self.count[i] += 1;
+                if self.count[i] == 1 {
+                    target
+                } else {
+                    old + (target - old) / self.count[i] as f64
+                }
+            }
             Some(step) => old + step * (target - old),
         };
         self.tried[s] = true;
         let current = self.policy.get(s);
-        // Most updates cannot change the greedy action: another action that stays strictly
-        // below the greedy one, or the greedy action itself going up. Only the rest need the
+        // Most updates cannot change the greedy action: another action that stays at most
+        // the greedy one's value (a tie keeps the current action), or the greedy action itself
+        // not going down. Only the rest need the
         // full rule of `greedy_of` (which also catches values becoming all equal).
         if let Some(c) = current {
-            let qc = self.q[s * self.n_actions + c];
-            if (a != c && self.q[i] < qc) || (a == c && self.q[i] > old) {
+            // Non-short-circuit `&` and `|`: the outcome is data-dependent, and one
+            // predictable branch is cheaper than several unpredictable ones.
+            let (new, qc) = (self.q[i], self.q[s * self.n_actions + c]);
+            if ((a != c) & (new <= qc)) | ((a == c) & (new >= old)) {
                 return false;
             }
         }
@@ -261,7 +271,7 @@ impl Learner for TdLearner {
         &self.table.policy
     }
 
-    #[inline]
+    #[inline(always)]
     fn act(&mut self, t: u64, state: usize, agent: &mut Stream) -> (usize, bool) {
         match self.next_action.take() {
             Some(chosen) => chosen,
@@ -272,7 +282,7 @@ impl Learner for TdLearner {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn observe(
         &mut self,
         t: u64,
@@ -346,7 +356,46 @@ impl AnyLearner {
     }
 }
 
+impl AnyLearner {
+    /// [`run_learning_trial`] with this learner, dispatched once per trial rather than once
+    /// per move, so that the trial loop is compiled for the concrete learner.
+    pub fn run<E: Environment>(
+        &mut self,
+        env: &mut E,
+        params: &LearningParams,
+        world_seed: u64,
+        agent: &mut Stream,
+    ) -> LearningTrial<E::Info> {
+        match self {
+            AnyLearner::Paper(l) => run_learning_trial(env, l, params, world_seed, agent),
+            AnyLearner::MonteCarlo(l) => run_learning_trial(env, l, params, world_seed, agent),
+            AnyLearner::Td(l) => run_learning_trial(env, l, params, world_seed, agent),
+        }
+    }
+
+    /// [`drive_learning_trial`] with this learner, dispatched once per trial.
+    pub fn drive<E: Environment>(
+        &mut self,
+        env: &mut E,
+        params: &LearningParams,
+        world_seed: u64,
+        agent: &mut Stream,
+        on_step: impl FnMut(LearningStep<E::Info>),
+    ) -> (PolicyHistory, Vec<bool>) {
+        match self {
+            AnyLearner::Paper(l) => {
+                drive_learning_trial(env, l, params, world_seed, agent, on_step)
+            }
+            AnyLearner::MonteCarlo(l) => {
+                drive_learning_trial(env, l, params, world_seed, agent, on_step)
+            }
+            AnyLearner::Td(l) => drive_learning_trial(env, l, params, world_seed, agent, on_step),
+        }
+    }
+}
+
 impl Learner for AnyLearner {
+    #[inline]
     fn policy(&self) -> &Policy {
         match self {
             AnyLearner::Paper(l) => Learner::policy(l),
@@ -355,7 +404,7 @@ impl Learner for AnyLearner {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn act(&mut self, t: u64, state: usize, agent: &mut Stream) -> (usize, bool) {
         match self {
             AnyLearner::Paper(l) => l.act(t, state, agent),
@@ -364,7 +413,7 @@ impl Learner for AnyLearner {
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn observe(
         &mut self,
         t: u64,

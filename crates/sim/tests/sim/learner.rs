@@ -144,3 +144,82 @@ fn same_seed_same_trial() {
     assert_eq!(a.steps, b.steps);
     assert_ne!(trial(43, 502).steps, a.steps);
 }
+
+/// SPEC §5's greedy rule recomputed from scratch, independently of the learner's
+/// bookkeeping: the sample mean (or the best reward) of every tried action, the largest
+/// positive one, ties kept on `current`, else the first in action order.
+fn reference_greedy(
+    sums: &[f64],
+    counts: &[u64],
+    best: &[f64],
+    max_estimate: bool,
+    current: Option<usize>,
+) -> Option<usize> {
+    let value = |a: usize| {
+        (counts[a] > 0).then(|| {
+            if max_estimate {
+                best[a]
+            } else {
+                sums[a] / counts[a] as f64
+            }
+        })
+    };
+    let max = (0..sums.len())
+        .filter_map(value)
+        .filter(|&q| q > 0.0)
+        .fold(None, |m: Option<f64>, q| Some(m.map_or(q, |m| m.max(q))))?;
+    match current {
+        Some(c) if value(c) == Some(max) => Some(c),
+        _ => (0..sums.len()).find(|&a| value(a) == Some(max)),
+    }
+}
+
+proptest::proptest! {
+    /// The learner re-evaluates only the states whose greedy action can change; after every
+    /// observation its policy must still be what the full rule gives.
+    #[test]
+    fn paper_policy_equals_the_full_greedy_rule(
+        moves in proptest::collection::vec(
+            // Few states and a small reward alphabet, so that ties and zero rewards are common.
+            (0usize..3, 0usize..5, proptest::sample::select(vec![0.0, 0.5, 1.0, 2.0, 3.0])),
+            1..200,
+        ),
+        max_estimate in proptest::bool::ANY,
+        on_reward in proptest::bool::ANY,
+    ) {
+        use entrobot_sim::{Explorer, LearnerParams, ValueEstimate};
+        let params = LearnerParams {
+            estimate: Some(if max_estimate { ValueEstimate::Max } else { ValueEstimate::Mean }),
+            update: Some(if on_reward { UpdateRule::OnReward } else { UpdateRule::EveryMove }),
+            ..LearnerParams::default()
+        };
+        let mut learner = PaperLearner::with_params(3, 5, &params, Explorer::paper(5));
+        let (mut sums, mut counts, mut best) = ([0.0; 15], [0u64; 15], [f64::NEG_INFINITY; 15]);
+        let mut expected: Vec<Option<usize>> = vec![None; 3];
+        for (s, a, r) in moves {
+            learner.observe(s, a, r);
+            let i = s * 5 + a;
+            sums[i] += r;
+            counts[i] += 1;
+            best[i] = best[i].max(r);
+            let states: Vec<usize> = match (on_reward, r > 0.0) {
+                (false, _) => vec![s],
+                (true, true) => (0..3).collect(),
+                (true, false) => vec![],
+            };
+            for x in states {
+                let range = x * 5..x * 5 + 5;
+                expected[x] = reference_greedy(
+                    &sums[range.clone()],
+                    &counts[range.clone()],
+                    &best[range],
+                    max_estimate,
+                    expected[x],
+                );
+            }
+            for (x, &want) in expected.iter().enumerate() {
+                proptest::prop_assert_eq!(learner.policy().get(x), want, "state {}", x);
+            }
+        }
+    }
+}

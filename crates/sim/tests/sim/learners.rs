@@ -357,7 +357,7 @@ fn the_paper_learner_with_max_keeps_the_best_reward() {
         estimate: Some(ValueEstimate::Max),
         ..LearnerParams::default()
     };
-    let mut m = PaperLearner::with_params(1, 5, &params, Explorer::Paper { episode_length: 5 });
+    let mut m = PaperLearner::with_params(1, 5, &params, Explorer::paper(5));
     m.observe(0, 3, 1.0);
     m.observe(0, 1, 2.0);
     m.observe(0, 1, 0.0);
@@ -365,4 +365,24 @@ fn the_paper_learner_with_max_keeps_the_best_reward() {
     assert_eq!(m.value(0, 1), Some(2.0));
     assert_eq!(m.policy().get(0), Some(1));
     let _ = UpdateRule::EveryMove;
+}
+
+#[test]
+fn the_paper_schedule_explores_exactly_when_t_is_a_multiple_of_the_episode_length() {
+    // In order (the fast path), then in an arbitrary order (the resynchronising path).
+    let mut agent = entrobot_sim::Stream::seed_from_u64(9);
+    for length in [1, 2, 5, 7] {
+        let mut explorer = Explorer::paper(length);
+        let order: Vec<u64> = (0..40)
+            .chain([3, 3, 70, 14, 0, 1, 35, 36, 2, 99, 98, 100])
+            .collect();
+        for t in order {
+            let (_, explored) = explorer.choose(t, Some(1), 5, &mut agent);
+            assert_eq!(
+                explored,
+                t % length == 0,
+                "t = {t}, episode length {length}"
+            );
+        }
+    }
 }
