@@ -71,7 +71,7 @@ struct ConfigFile {
 #[derive(Args, Debug)]
 pub(crate) struct LearnerFlag {
     /// The learner: paper, monte-carlo, q-learning or sarsa (its keys come from the
-    /// configuration's [learner] section; see `entrobot config --learner NAME`).
+    /// configuration's `[learner]` section; see `entrobot config --learner NAME`).
     #[arg(long, value_name = "NAME", value_parser = parse_learner)]
     pub(crate) learner: Option<LearnerKind>,
 }
@@ -159,7 +159,7 @@ struct EvaluateArgs {
 struct ConfigArgs {
     #[command(flatten)]
     config: ConfigFile,
-    /// Print only this learner's [learner] section, every key with its default.
+    /// Print only this learner's `[learner]` section, every key with its default.
     #[arg(long, value_name = "NAME", value_parser = parse_learner)]
     learner: Option<LearnerKind>,
 }

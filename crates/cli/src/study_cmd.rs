@@ -46,7 +46,7 @@ pub struct SweepArgs {
     /// The sweep plan (see README: Sweeps).
     #[arg(value_name = "PLAN.toml", required_unless_present = "resume")]
     plan: Option<PathBuf>,
-    /// Base configuration under the plan's [config] (flags override both).
+    /// Base configuration under the plan's `[config]` (flags override both).
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
     /// Trials per point (overrides the plan's `trials`).

@@ -398,21 +398,65 @@ impl RobotWorld {
         (a * (self.cos - self.sin), a * (self.cos + self.sin))
     }
 
+    /// Whether a sensor at `(px, py)` sees dark: strictly outside the closed white rectangle.
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
     #[inline(always)]
     fn dark(&self, px: f64, py: f64) -> bool {
-        // Strictly outside the closed white rectangle; `|` rather than `||` keeps it
-        // branch-free.
+        // `|` rather than `||` keeps it branch-free.
         (px < 0.0) | (px > self.width) | (py < 0.0) | (py > self.height)
     }
 
+    /// The sensor state by its definition: [`RobotWorld::dark`] at each of
+    /// [`RobotWorld::sensor_positions`].
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
     #[inline(always)]
-    fn read_sensors(&self) -> SensorState {
+    fn read_sensors_scalar(&self) -> SensorState {
         let [fl, fr, rl, rr] = self.sensor_positions();
         let bits = self.dark(fl.0, fl.1) as u8
             | (self.dark(fr.0, fr.1) as u8) << 1
             | (self.dark(rl.0, rl.1) as u8) << 2
             | (self.dark(rr.0, rr.1) as u8) << 3;
         SensorState::from_bits(bits)
+    }
+
+    #[inline(always)]
+    fn read_sensors(&self) -> SensorState {
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: SSE2 is part of the x86-64 baseline, so these instructions exist on
+            // every CPU this code can run on; the intrinsics touch no memory.
+            unsafe { self.read_sensors_sse2() }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            self.read_sensors_scalar()
+        }
+    }
+
+    /// [`RobotWorld::read_sensors_scalar`] two sensors per SSE2 register: the same additions
+    /// and comparisons, so the same state (a test checks it), in about half the
+    /// instructions; the hot loop reads the sensors after every move.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "sse2")]
+    #[inline]
+    fn read_sensors_sse2(&self) -> SensorState {
+        use std::arch::x86_64::*;
+        let (p, q) = self.corner_terms();
+        // Lanes (low, high): FL, FR and RL, RR, as in `sensor_positions`.
+        let x = _mm_set1_pd(self.x);
+        let y = _mm_set1_pd(self.y);
+        let front_x = _mm_add_pd(x, _mm_set_pd(q, p));
+        let front_y = _mm_add_pd(y, _mm_set_pd(-p, q));
+        let rear_x = _mm_sub_pd(x, _mm_set_pd(p, q));
+        let rear_y = _mm_add_pd(y, _mm_set_pd(-q, p));
+        let zero = _mm_setzero_pd();
+        let (w, h) = (_mm_set1_pd(self.width), _mm_set1_pd(self.height));
+        let dark = |px: __m128d, py: __m128d| {
+            let out_x = _mm_or_pd(_mm_cmplt_pd(px, zero), _mm_cmpgt_pd(px, w));
+            let out_y = _mm_or_pd(_mm_cmplt_pd(py, zero), _mm_cmpgt_pd(py, h));
+            _mm_movemask_pd(_mm_or_pd(out_x, out_y)) as u8
+        };
+        SensorState::from_bits(dark(front_x, front_y) | dark(rear_x, rear_y) << 2)
     }
 
     /// Distance along the heading after which the point `(px, py)` leaves the reachable
@@ -450,26 +494,75 @@ impl RobotWorld {
             self.exit_distance(fl_x, fl_y)
                 .max(self.exit_distance(fr_x, fr_y))
         } else {
-            // The first sensor out along an axis is the one furthest along it: one division
-            // per axis instead of one per sensor and axis.
-            let (c, s) = (self.cos, self.sin);
-            let tx = if c > 0.0 {
-                (self.reach_x_max - fl_x.max(fr_x)) / c
-            } else if c < 0.0 {
-                (self.reach_min - fl_x.min(fr_x)) / c
-            } else {
-                f64::INFINITY
-            };
-            let ty = if s > 0.0 {
-                (self.reach_y_max - fl_y.max(fr_y)) / s
-            } else if s < 0.0 {
-                (self.reach_min - fl_y.min(fr_y)) / s
-            } else {
-                f64::INFINITY
-            };
-            tx.min(ty)
+            #[cfg(target_arch = "x86_64")]
+            {
+                // SAFETY: SSE2 is part of the x86-64 baseline (see `read_sensors`).
+                unsafe { self.first_exit_sse2(fl_x, fl_y, fr_x, fr_y) }
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            {
+                self.first_exit(fl_x, fl_y, fr_x, fr_y)
+            }
         };
         Some(self.max_forward.min(d_edge))
+    }
+
+    /// The distance along the heading after which the first of the front sensors at
+    /// `(fl_x, fl_y)` and `(fr_x, fr_y)` leaves the reachable rectangle (cm).
+    #[cfg_attr(target_arch = "x86_64", allow(dead_code))]
+    #[inline(always)]
+    fn first_exit(&self, fl_x: f64, fl_y: f64, fr_x: f64, fr_y: f64) -> f64 {
+        // The first sensor out along an axis is the one furthest along it: one division
+        // per axis instead of one per sensor and axis.
+        let (c, s) = (self.cos, self.sin);
+        let tx = if c > 0.0 {
+            (self.reach_x_max - fl_x.max(fr_x)) / c
+        } else if c < 0.0 {
+            (self.reach_min - fl_x.min(fr_x)) / c
+        } else {
+            f64::INFINITY
+        };
+        let ty = if s > 0.0 {
+            (self.reach_y_max - fl_y.max(fr_y)) / s
+        } else if s < 0.0 {
+            (self.reach_min - fl_y.min(fr_y)) / s
+        } else {
+            f64::INFINITY
+        };
+        tx.min(ty)
+    }
+
+    /// [`RobotWorld::first_exit`] with both axes in one SSE2 register: one division
+    /// instruction instead of two, and the side of each axis selected by masks rather than
+    /// by branches (the signs of the heading change with every turn, which branch
+    /// predictors guess badly). The same subtractions and divisions, so the same result (a
+    /// test checks it).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "sse2")]
+    #[inline]
+    fn first_exit_sse2(&self, fl_x: f64, fl_y: f64, fr_x: f64, fr_y: f64) -> f64 {
+        use std::arch::x86_64::*;
+        // Lanes (low, high): x, y.
+        let fl = _mm_set_pd(fl_y, fl_x);
+        let fr = _mm_set_pd(fr_y, fr_x);
+        let dir = _mm_set_pd(self.sin, self.cos);
+        let zero = _mm_setzero_pd();
+        let ahead = _mm_cmpgt_pd(dir, zero);
+        let to_max = _mm_sub_pd(
+            _mm_set_pd(self.reach_y_max, self.reach_x_max),
+            _mm_max_pd(fl, fr),
+        );
+        let to_min = _mm_sub_pd(_mm_set1_pd(self.reach_min), _mm_min_pd(fl, fr));
+        let num = _mm_or_pd(_mm_and_pd(ahead, to_max), _mm_andnot_pd(ahead, to_min));
+        let t = _mm_div_pd(num, dir);
+        // An axis the heading is parallel to is never left.
+        let parallel = _mm_cmpeq_pd(dir, zero);
+        let t = _mm_or_pd(
+            _mm_and_pd(parallel, _mm_set1_pd(f64::INFINITY)),
+            _mm_andnot_pd(parallel, t),
+        );
+        let (tx, ty) = (_mm_cvtsd_f64(t), _mm_cvtsd_f64(_mm_unpackhi_pd(t, t)));
+        tx.min(ty)
     }
 
     /// Takes `action`; returns the next state and the reward (SPEC §3–4).
@@ -565,6 +658,86 @@ impl Environment for RobotWorld {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_sensor_reading_equals_the_definition() {
+        let mut world = RobotWorld::new(&WorldParams::default()).unwrap();
+        let a = world.offset;
+        let (w, h) = (world.width, world.height);
+        let mut rng = Stream::seed_from_u64(3);
+        let mut poses = vec![
+            // Sensors exactly on each edge (white: the rectangle is closed) and just past it.
+            Pose {
+                x: w - a,
+                y: h - a,
+                heading: 0.0,
+            },
+            Pose {
+                x: a,
+                y: a,
+                heading: 0.0,
+            },
+            Pose {
+                x: w - a + 1e-12,
+                y: a - 1e-12,
+                heading: 0.0,
+            },
+            Pose {
+                x: w / 2.0,
+                y: h / 2.0,
+                heading: FRAC_PI_2,
+            },
+        ];
+        for _ in 0..100_000 {
+            poses.push(Pose {
+                x: -20.0 + (w + 40.0) * rng.random::<f64>(),
+                y: -20.0 + (h + 40.0) * rng.random::<f64>(),
+                heading: TAU * rng.random::<f64>(),
+            });
+        }
+        for pose in poses {
+            world.set_pose(pose);
+            assert_eq!(
+                world.read_sensors(),
+                world.read_sensors_scalar(),
+                "{pose:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn fast_exit_distance_equals_the_definition() {
+        let mut world = RobotWorld::new(&WorldParams::default()).unwrap();
+        let (w, h) = (world.width, world.height);
+        let mut rng = Stream::seed_from_u64(4);
+        for i in 0..100_000 {
+            // Every fourth heading exactly along an axis (cosine or sine exactly 0 or ±1).
+            let heading = if i % 4 == 0 {
+                FRAC_PI_2 * (i / 4 % 4) as f64
+            } else {
+                TAU * rng.random::<f64>()
+            };
+            world.set_pose(Pose {
+                x: w * rng.random::<f64>(),
+                y: h * rng.random::<f64>(),
+                heading,
+            });
+            let (p, q) = world.corner_terms();
+            let (x, y) = (world.x, world.y);
+            let (fl_x, fl_y, fr_x, fr_y) = (x + p, y + q, x + q, y - p);
+            let fast = world.forward_distance();
+            let slow = (!world.state.front_active()).then(|| {
+                world
+                    .max_forward
+                    .min(world.first_exit(fl_x, fl_y, fr_x, fr_y))
+            });
+            assert_eq!(
+                fast.map(f64::to_bits),
+                slow.map(f64::to_bits),
+                "heading {heading}"
+            );
+        }
+    }
 
     #[test]
     fn heading_keeps_unit_length_over_a_million_turns() {

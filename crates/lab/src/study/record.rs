@@ -150,7 +150,7 @@ pub fn paper_like(history: &[PolicyRecord]) -> bool {
 /// The first line of a records file: the job, and the shard of it that the file holds.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Header {
-    /// Always [`FORMAT`].
+    /// Always the records format this version writes (`FORMAT`).
     pub format: String,
     /// The job.
     pub job: Job,
