@@ -431,6 +431,18 @@ pub fn greedy_of(values: &[f64], tried: bool, current: Option<usize>) -> Option<
     if !tried {
         return None;
     }
+    // The robot's five actions get a loop of known length, which the compiler unrolls into
+    // straight-line selects; other environments take the general loop.
+    match <&[f64; 5]>::try_from(values) {
+        Ok(five) => greedy_in(five, current),
+        Err(_) => greedy_in(values, current),
+    }
+}
+
+/// [`greedy_of`] of a tried state.
+#[inline(always)]
+fn greedy_in<V: AsRef<[f64]> + ?Sized>(values: &V, current: Option<usize>) -> Option<usize> {
+    let values = values.as_ref();
     // One pass: the first maximum, and whether every value equals the first.
     let v0 = values[0];
     let (mut max, mut first, mut all_equal) = (v0, 0, true);

@@ -75,18 +75,9 @@ impl ValueTable {
         };
         self.tried[s] = true;
         let current = self.policy.get(s);
-        // Most updates cannot change the greedy action: another action that stays at most
-        // the greedy one's value (a tie keeps the current action), or the greedy action itself
-        // not going down. Only the rest need the
-        // full rule of `greedy_of` (which also catches values becoming all equal).
-        if let Some(c) = current {
-            // Non-short-circuit `&` and `|`: the outcome is data-dependent, and one
-            // predictable branch is cheaper than several unpredictable ones.
-            let (new, qc) = (self.q[i], self.q[s * self.n_actions + c]);
-            if ((a != c) & (new <= qc)) | ((a == c) & (new >= old)) {
-                return false;
-            }
-        }
+        // No shortcut for the updates that cannot change the greedy action: which those are
+        // depends on the data, so a test for them is a badly predicted branch, dearer than
+        // the short scan of `greedy_of`.
         let g = greedy_of(self.values(s), true, current);
         if g != current {
             self.policy.set(s, g);
