@@ -248,10 +248,13 @@ fn execute(
     let finished = study::finish(&dir, invocation(started))?;
     figures(&finished, &dir)?;
     print_finished(&finished, &dir, common.json, out)?;
+    let seconds = started.elapsed().as_secs_f64();
     eprintln!(
-        "{label}: {} trials done in {:.2} s",
+        "{label}: {} trials done in {seconds:.2} s ({} simulated moves, {:.1} M moves/s on {} threads)",
         shard.len(),
-        started.elapsed().as_secs_f64()
+        finished.simulated_moves,
+        finished.simulated_moves as f64 / seconds / 1e6,
+        pool.current_num_threads()
     );
     Ok(())
 }

@@ -226,6 +226,28 @@ fn a_study_trial_is_reproduce_with_that_trial() {
     }
 }
 
+#[test]
+fn the_manifest_counts_every_simulated_move() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("st");
+    study(&dir, &[]);
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("manifest.json")).unwrap()).unwrap();
+    let config = &manifest["job"]["points"][0]["config"];
+    let (learning, runs, moves) = (
+        config["learning"]["moves"].as_u64().unwrap(),
+        config["evaluation"]["runs"].as_u64().unwrap(),
+        config["evaluation"]["moves"].as_u64().unwrap(),
+    );
+    let trials = std::fs::read_to_string(dir.join("trials.csv")).unwrap();
+    let expected: u64 = csv::Reader::from_reader(trials.as_bytes())
+        .records()
+        .map(|r| learning + r.unwrap()[1].parse::<u64>().unwrap() * runs * moves)
+        .sum();
+    assert!(expected > 0);
+    assert_eq!(manifest["simulated_moves"], expected);
+}
+
 fn record_lines(dir: &Path) -> usize {
     std::fs::read_to_string(dir.join("records.jsonl"))
         .map(|t| t.matches('\n').count())

@@ -183,6 +183,9 @@ pub struct Finished {
     pub summary: String,
     /// The summary as JSON (the findings and the rest; `--json` prints it).
     pub json: serde_json::Value,
+    /// Moves simulated by the trials these files aggregate: every learning move and every
+    /// move of every evaluation run.
+    pub simulated_moves: u64,
 }
 
 #[derive(Serialize)]
@@ -193,6 +196,8 @@ struct StudyManifest<'a> {
     trials_per_point: u64,
     points: usize,
     units: u64,
+    /// Learning and evaluation moves simulated for these trials.
+    simulated_moves: u64,
     /// The units these files aggregate (`null` for a whole job).
     shard: Option<Shard>,
     job: &'a Job,
@@ -436,6 +441,7 @@ fn stage_all(
     let mut point_rows: Vec<Vec<String>> = Vec::new();
     let mut point_finding_rows: Vec<Vec<String>> = Vec::new();
     let mut summary = String::new();
+    let mut simulated_moves = 0u64;
     let close = |(p, agg): (usize, Aggregator),
                  done: &mut Vec<(usize, Aggregator)>,
                  point_rows: &mut Vec<Vec<String>>,
@@ -481,6 +487,9 @@ fn stage_all(
             }
             let (_, agg) = current.as_mut().expect("set above");
             agg.push(&r);
+            let config = &job.points[r.point].config;
+            simulated_moves += config.learning.moves
+                + r.policies.len() as u64 * config.evaluation.runs * config.evaluation.moves;
             let mut row: Vec<String> = Vec::with_capacity(header_row.len());
             if sweep {
                 row.push(r.point.to_string());
@@ -587,6 +596,7 @@ fn stage_all(
             trials_per_point: job.trials,
             points: job.points.len(),
             units: job.units(),
+            simulated_moves,
             shard: (shard != Shard::whole(job.units())).then_some(shard),
             job,
             invocation,
@@ -594,6 +604,7 @@ fn stage_all(
     )?;
     Ok(Finished {
         job: job.clone(),
+        simulated_moves,
         summary,
         json,
     })
