@@ -572,18 +572,11 @@ impl PaperLearner {
     /// The greedy action for `state` given the current values (SPEC §5 tie rule).
     pub fn greedy(&self, state: usize) -> Option<usize> {
         let values = &self.q[state * self.n_actions..(state + 1) * self.n_actions];
-        let (mut first, mut max) = (0, 0.0);
-        for (a, &q) in values.iter().enumerate() {
-            if q > max {
-                (first, max) = (a, q);
-            }
-        }
-        if max <= 0.0 {
-            return None;
-        }
-        match self.policy.get(state) {
-            Some(current) if values[current] == max => Some(current),
-            _ => Some(first),
+        let current = self.policy.get(state);
+        // As in `greedy_of`: a loop of known length for the robot's five actions.
+        match <&[f64; 5]>::try_from(values) {
+            Ok(five) => positive_greedy(five, current),
+            Err(_) => positive_greedy(values, current),
         }
     }
 
@@ -594,24 +587,12 @@ impl PaperLearner {
         self.sum[i] += reward;
         self.best[i] = self.best[i].max(reward);
         self.count[i] += 1;
-        let old = self.q[i];
         self.q[i] = match self.estimate {
             ValueEstimate::Mean => self.sum[i] / self.count[i] as f64,
             ValueEstimate::Max => self.best[i],
         };
         match self.update {
-            UpdateRule::EveryMove => {
-                // Most moves cannot change the greedy action of `state`: another action
-                // staying at most the greedy one's value (ties keep the current action), the greedy one not going down, or a
-                // RAND state whose values all stay non-positive.
-                let new = self.q[i];
-                let unchanged = match self.policy.get(state) {
-                    Some(c) if c == action => new >= old,
-                    Some(c) => new <= self.q[state * self.n_actions + c],
-                    None => new <= 0.0,
-                };
-                !unchanged && self.reevaluate(state)
-            }
+            UpdateRule::EveryMove => self.reevaluate(state),
             UpdateRule::OnReward if reward > 0.0 => {
                 let mut changed = false;
                 for s in 0..self.policy.n_states() {
@@ -656,6 +637,27 @@ impl Learner for PaperLearner {
         _agent: &mut Stream,
     ) -> bool {
         PaperLearner::observe(self, state, action, reward)
+    }
+}
+
+/// The paper learner's rule on one state's values (0 for untried actions): the first
+/// largest positive value, kept on `current` if it is among the maxima; `None` if no value
+/// is positive.
+#[inline(always)]
+fn positive_greedy<V: AsRef<[f64]> + ?Sized>(values: &V, current: Option<usize>) -> Option<usize> {
+    let values = values.as_ref();
+    let (mut first, mut max) = (0, 0.0);
+    for (a, &q) in values.iter().enumerate() {
+        if q > max {
+            (first, max) = (a, q);
+        }
+    }
+    if max <= 0.0 {
+        return None;
+    }
+    match current {
+        Some(c) if values[c] == max => Some(c),
+        _ => Some(first),
     }
 }
 
