@@ -70,7 +70,7 @@ struct ConfigFile {
 
 #[derive(Args, Debug)]
 pub(crate) struct LearnerFlag {
-    /// The learner: paper, monte-carlo, q-learning or sarsa (its keys come from the
+    /// The learner: paper, monte-carlo, q-learning, sarsa or expected-sarsa (its keys come from the
     /// configuration's `[learner]` section; see `entrobot config --learner NAME`).
     #[arg(long, value_name = "NAME", value_parser = parse_learner)]
     pub(crate) learner: Option<LearnerKind>,

@@ -253,6 +253,7 @@ pub fn learner_section(params: &LearnerParams) -> String {
         }
         LearnerKind::QLearning => "tabular Q-learning",
         LearnerKind::Sarsa => "tabular SARSA",
+        LearnerKind::ExpectedSarsa => "tabular expected SARSA",
     };
     let mut s = format!("[learner]\nkind = \"{}\"          # {what}\n", kind.name());
     let e = params.explorer(1);
@@ -282,7 +283,11 @@ pub fn learner_section(params: &LearnerParams) -> String {
             ),
             "alpha" => (
                 params.alpha_or_default().map(fmt_f64),
-                "step size in (0, 1]; unset: sample means",
+                if kind == LearnerKind::MonteCarlo {
+                    "step size in (0, 1]; unset: sample means"
+                } else {
+                    "step size in (0, 1]"
+                },
             ),
             "gamma" => (
                 Some(fmt_f64(params.gamma_or_default())),

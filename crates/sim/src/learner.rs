@@ -35,6 +35,8 @@ pub enum LearnerKind {
     QLearning,
     /// Tabular SARSA (on-policy TD control).
     Sarsa,
+    /// Tabular expected SARSA: the next value averaged over the exploring policy.
+    ExpectedSarsa,
 }
 
 impl LearnerKind {
@@ -45,15 +47,17 @@ impl LearnerKind {
             LearnerKind::MonteCarlo => "monte-carlo",
             LearnerKind::QLearning => "q-learning",
             LearnerKind::Sarsa => "sarsa",
+            LearnerKind::ExpectedSarsa => "expected-sarsa",
         }
     }
 
     /// Every kind.
-    pub const ALL: [LearnerKind; 4] = [
+    pub const ALL: [LearnerKind; 5] = [
         LearnerKind::Paper,
         LearnerKind::MonteCarlo,
         LearnerKind::QLearning,
         LearnerKind::Sarsa,
+        LearnerKind::ExpectedSarsa,
     ];
 
     /// The kind named `name`.
@@ -128,10 +132,10 @@ pub struct LearnerParams {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub visits: Option<Visits>,
     /// Step size in (0, 1]. `monte-carlo`: constant-α updates when given, sample means when
-    /// absent (the default); `q-learning`, `sarsa`: default 0.1.
+    /// absent (the default); `q-learning`, `sarsa`, `expected-sarsa`: default 0.1.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub alpha: Option<f64>,
-    /// Discount in [0, 1] of `monte-carlo`, `q-learning` and `sarsa` (default 0.9).
+    /// Discount in [0, 1] of `monte-carlo` and the TD learners (default 0.9).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gamma: Option<f64>,
     /// Every kind: the exploration schedule (default `paper`).
@@ -143,7 +147,7 @@ pub struct LearnerParams {
     /// ε is multiplied by this after every move, in (0, 1] (default 1: no decay).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub epsilon_decay: Option<f64>,
-    /// `monte-carlo`, `q-learning`, `sarsa`: the value of an untried action (default 0;
+    /// `monte-carlo` and the TD learners: the value of an untried action (default 0;
     /// larger is optimistic).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub initial_value: Option<f64>,
@@ -185,7 +189,7 @@ impl LearnerParams {
                 "epsilon_decay",
                 "initial_value",
             ],
-            LearnerKind::QLearning | LearnerKind::Sarsa => &[
+            LearnerKind::QLearning | LearnerKind::Sarsa | LearnerKind::ExpectedSarsa => &[
                 "alpha",
                 "gamma",
                 "exploration",
@@ -298,7 +302,7 @@ impl LearnerParams {
     /// The step size for this kind (`None`: sample means).
     pub fn alpha_or_default(&self) -> Option<f64> {
         match self.kind {
-            LearnerKind::QLearning | LearnerKind::Sarsa => {
+            LearnerKind::QLearning | LearnerKind::Sarsa | LearnerKind::ExpectedSarsa => {
                 Some(self.alpha.unwrap_or(DEFAULT_TD_ALPHA))
             }
             _ => self.alpha,
@@ -350,6 +354,29 @@ impl Explorer {
         Explorer::Paper {
             episode_length,
             next_explore: 0,
+        }
+    }
+
+    /// The probability that move `t` is an explore move (a uniform draw over all actions),
+    /// as [`Explorer::choose`] would decide it if asked next: 0 or 1 on the paper's schedule,
+    /// the current ε for ε-greedy. Changes nothing.
+    #[inline]
+    pub fn explore_probability(&self, t: u64) -> f64 {
+        match *self {
+            Explorer::Paper {
+                episode_length,
+                next_explore,
+            } => {
+                let explores = if t == next_explore {
+                    true
+                } else if t < next_explore && next_explore - t < episode_length {
+                    false
+                } else {
+                    t.is_multiple_of(episode_length)
+                };
+                explores as u8 as f64
+            }
+            Explorer::EpsilonGreedy { epsilon, .. } => epsilon,
         }
     }
 

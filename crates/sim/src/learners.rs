@@ -1,5 +1,5 @@
-//! The learners beyond the paper's — Monte Carlo control with episode returns, Q-learning and
-//! SARSA — and [`AnyLearner`], the enum that dispatches statically to whichever a
+//! The learners beyond the paper's — Monte Carlo control with episode returns, Q-learning,
+//! SARSA and expected SARSA — and [`AnyLearner`], the enum that dispatches statically to whichever a
 //! configuration names.
 //!
 //! All of them keep a table `Q(s, a)`, start from `initial_value` (default 0), and expose a
@@ -213,10 +213,14 @@ pub enum TdTarget {
     QLearning,
     /// SARSA: `r + γ Q(s', a')` with `a'` the action actually taken next.
     Sarsa,
+    /// Expected SARSA: `r + γ Σ_a' π(a'|s') Q(s', a')` with π the exploring policy of the
+    /// next move: `(1 − p) Q(s', greedy) + p · mean_a' Q(s', a')`, `p` the probability that the
+    /// next move explores (on the paper's schedule 0 or 1), and the mean alone in a RAND state.
+    ExpectedSarsa,
 }
 
-/// Tabular temporal-difference control: Q-learning or SARSA with step size α and discount
-/// γ; episodes matter only for the exploration schedule.
+/// Tabular temporal-difference control: Q-learning, SARSA or expected SARSA with step size
+/// α and discount γ; episodes matter only for the exploration schedule.
 ///
 /// SARSA chooses the next action `a'` when it observes a move (from the policy before the
 /// update, as the algorithm prescribes) and takes it at the next move.
@@ -293,6 +297,17 @@ impl Learner for TdLearner {
                 self.next_action = Some(chosen);
                 self.table.values(next)[chosen.0]
             }
+            TdTarget::ExpectedSarsa => {
+                let values = self.table.values(next);
+                let mean = values.iter().sum::<f64>() / values.len() as f64;
+                match self.table.policy.get(next) {
+                    Some(g) => {
+                        let p = self.explorer.explore_probability(t + 1);
+                        (1.0 - p) * values[g] + p * mean
+                    }
+                    None => mean,
+                }
+            }
         };
         let target = reward + self.gamma * next_value;
         self.table.update(state, action, target, Some(self.alpha))
@@ -340,6 +355,13 @@ impl AnyLearner {
                 n_states,
                 n_actions,
                 TdTarget::Sarsa,
+                params,
+                learning,
+            )),
+            LearnerKind::ExpectedSarsa => AnyLearner::Td(TdLearner::new(
+                n_states,
+                n_actions,
+                TdTarget::ExpectedSarsa,
                 params,
                 learning,
             )),

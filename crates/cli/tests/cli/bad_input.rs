@@ -141,6 +141,11 @@ fn bad_flags_and_files_are_refused() {
         "missing.toml",
     );
     refused(&["bench", "--moves", "0"], None, "--moves");
+    refused(
+        &["bench", "--learning-moves", "0"],
+        None,
+        "--learning-moves",
+    );
 }
 
 #[test]

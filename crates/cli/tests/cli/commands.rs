@@ -123,6 +123,10 @@ fn bench_json_shape() {
     assert_eq!(v["learner"], "q-learning");
     assert!(v["learning_moves_per_s"].as_f64().unwrap() > 0.0);
     assert!(v["learned_moves_per_s"].as_f64().unwrap() > 0.0);
+    // 20 000 moves in learning trials of the default 10^6 moves: one trial of 10^6.
+    assert_eq!(v["learning_trials"], 1);
+    assert_eq!(v["learning_trial_moves"], 1_000_000);
+    assert!(v["learning_over_random_evaluation"].as_f64().unwrap() > 0.0);
 }
 
 #[test]
@@ -135,7 +139,13 @@ fn every_command_has_help() {
 
 #[test]
 fn every_learner_runs_from_the_command_line() {
-    for name in ["paper", "monte-carlo", "q-learning", "sarsa"] {
+    for name in [
+        "paper",
+        "monte-carlo",
+        "q-learning",
+        "sarsa",
+        "expected-sarsa",
+    ] {
         let v = json(&["learn", "--learner", name, "--moves", "300", "--json"]);
         let total: u64 = v["policies"]
             .as_array()
@@ -234,7 +244,13 @@ fn study_and_sweep_take_the_learner() {
         sw.to_str().unwrap(),
     ]);
     let points = std::fs::read_to_string(sw.join("points.csv")).unwrap();
-    for kind in ["paper", "monte-carlo", "q-learning"] {
-        assert!(points.contains(kind), "{points}");
+    for kind in [
+        "paper",
+        "monte-carlo",
+        "q-learning",
+        "sarsa",
+        "expected-sarsa",
+    ] {
+        assert!(points.contains(&format!(",{kind},")), "{points}");
     }
 }

@@ -158,6 +158,77 @@ fn q_learning_and_sarsa_reach_q_star_on_the_chain() {
     }
 }
 
+/// The fixed point of expected SARSA on the chain under ε-greedy exploration with constant ε:
+/// `Q(s, a) = r + γ [(1 − ε) max Q(s′, ·) + ε mean Q(s′, ·)]`, by value iteration.
+fn chain_q_epsilon_greedy(gamma: f64, epsilon: f64) -> [[f64; 2]; 3] {
+    let mut q = [[0.0f64; 2]; 3];
+    for _ in 0..10_000 {
+        let v: Vec<f64> = q
+            .iter()
+            .map(|r| (1.0 - epsilon) * r[0].max(r[1]) + epsilon * (r[0] + r[1]) / 2.0)
+            .collect();
+        let mut next = [[0.0; 2]; 3];
+        for (s, row) in next.iter_mut().enumerate() {
+            for (a, value) in row.iter_mut().enumerate() {
+                let mut env = Chain { state: s };
+                let st = env.step(a);
+                *value = st.reward + gamma * v[st.state];
+            }
+        }
+        q = next;
+    }
+    q
+}
+
+#[test]
+fn expected_sarsa_reaches_the_value_of_its_exploring_policy_on_the_chain() {
+    let (gamma, epsilon) = (0.9, 0.3);
+    let q_eps = chain_q_epsilon_greedy(gamma, epsilon);
+    let q_star = chain_q_star(gamma);
+    let learning = LearningParams {
+        moves: 200_000,
+        episode_length: 5,
+    };
+    let params = td_params(LearnerKind::ExpectedSarsa, 0.1, gamma, epsilon, 1.0);
+    let mut learner = TdLearner::new(3, 2, TdTarget::ExpectedSarsa, &params, &learning);
+    train(&mut Chain { state: 0 }, &mut learner, learning.moves, 7);
+    // The chain is deterministic and the target an exact expectation, so constant-α iterates
+    // converge to the fixed point itself, which lies below Q* (exploration costs reward).
+    for (s, row) in q_eps.iter().enumerate() {
+        for (a, &q) in row.iter().enumerate() {
+            let got = learner.value(s, a);
+            assert!((got - q).abs() < 1e-6, "Q({s},{a}) = {got}, expected {q}");
+            assert!(
+                q < q_star[s][a] - 0.1,
+                "Q_eps({s},{a}) = {q} vs Q* {}",
+                q_star[s][a]
+            );
+        }
+    }
+    assert!((0..3).all(|s| learner.policy().get(s) == Some(1)));
+}
+
+#[test]
+fn explore_probability_is_what_choose_does_next() {
+    let mut agent = entrobot_sim::Stream::seed_from_u64(2);
+    let mut paper = Explorer::paper(5);
+    for t in 0..30 {
+        let p = paper.explore_probability(t);
+        let (_, explored) = paper.choose(t, Some(0), 5, &mut agent);
+        assert_eq!(p, explored as u8 as f64, "t = {t}");
+    }
+    // Asked out of order, it still follows t mod 5.
+    assert_eq!(paper.explore_probability(40), 1.0);
+    assert_eq!(paper.explore_probability(7), 0.0);
+    let mut eps = Explorer::EpsilonGreedy {
+        epsilon: 0.4,
+        decay: 0.5,
+    };
+    assert_eq!(eps.explore_probability(0), 0.4);
+    eps.choose(0, Some(0), 5, &mut agent);
+    assert_eq!(eps.explore_probability(1), 0.2);
+}
+
 #[test]
 fn td_learners_estimate_bandit_means() {
     let learning = LearningParams {
@@ -167,6 +238,7 @@ fn td_learners_estimate_bandit_means() {
     for (kind, target) in [
         (LearnerKind::QLearning, TdTarget::QLearning),
         (LearnerKind::Sarsa, TdTarget::Sarsa),
+        (LearnerKind::ExpectedSarsa, TdTarget::ExpectedSarsa),
     ] {
         // γ = 0: Q*(a) is the arm's mean. Constant α = 0.01 leaves a stationary spread of
         // about √(α/2 · p(1−p)) ≈ 0.035 around it.
