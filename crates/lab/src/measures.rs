@@ -289,12 +289,14 @@ impl RunCounts {
                 SequenceMeasure::HStateMillerMadow => info::miller_madow_entropy(&self.states()),
                 SequenceMeasure::HActionMillerMadow => info::miller_madow_entropy(&self.actions()),
                 SequenceMeasure::HR0MillerMadow => {
-                    info::miller_madow_entropy(&self.rewards(RewardBinning::R0)[..2])
+                    self.of_rewards(RewardBinning::R0, info::miller_madow_entropy)
                 }
                 SequenceMeasure::HR1MillerMadow => {
-                    info::miller_madow_entropy(&self.rewards(RewardBinning::R1)[..3])
+                    self.of_rewards(RewardBinning::R1, info::miller_madow_entropy)
                 }
-                SequenceMeasure::HR2MillerMadow => info::miller_madow_entropy(&self.r2),
+                SequenceMeasure::HR2MillerMadow => {
+                    self.of_rewards(RewardBinning::R2, info::miller_madow_entropy)
+                }
                 SequenceMeasure::HActionGivenState => {
                     info::conditional_entropy(actions, states).ok()?
                 }
@@ -336,15 +338,20 @@ impl RunCounts {
         out
     }
 
+    /// `f` of the reward counts under `binning` (its `binning.bins()` bins).
+    fn of_rewards(&self, binning: RewardBinning, f: impl Fn(&[u64]) -> f64) -> f64 {
+        f(&self.rewards(binning)[..binning.bins()])
+    }
+
     /// The measures of the run.
     pub fn measures(&self) -> RunMeasures {
         let mut m = RunMeasures::default();
         m.0[Measure::TotalReward.index()] = self.total_reward;
         m.0[Measure::HState.index()] = plugin_entropy(&self.states());
         m.0[Measure::HAction.index()] = plugin_entropy(&self.actions());
-        m.0[Measure::HR0.index()] = plugin_entropy(&self.rewards(RewardBinning::R0)[..2]);
-        m.0[Measure::HR1.index()] = plugin_entropy(&self.rewards(RewardBinning::R1)[..3]);
-        m.0[Measure::HR2.index()] = plugin_entropy(&self.r2);
+        m.0[Measure::HR0.index()] = self.of_rewards(RewardBinning::R0, plugin_entropy);
+        m.0[Measure::HR1.index()] = self.of_rewards(RewardBinning::R1, plugin_entropy);
+        m.0[Measure::HR2.index()] = self.of_rewards(RewardBinning::R2, plugin_entropy);
         m
     }
 }

@@ -366,16 +366,7 @@ impl Explorer {
             Explorer::Paper {
                 episode_length,
                 next_explore,
-            } => {
-                let explores = if t == next_explore {
-                    true
-                } else if t < next_explore && next_explore - t < episode_length {
-                    false
-                } else {
-                    t.is_multiple_of(episode_length)
-                };
-                explores as u8 as f64
-            }
+            } => paper_schedule(t, episode_length, next_explore).0 as u8 as f64,
             Explorer::EpsilonGreedy { epsilon, .. } => epsilon,
         }
     }
@@ -397,17 +388,9 @@ impl Explorer {
                 episode_length,
                 next_explore,
             } => {
-                let l = *episode_length;
-                if t == *next_explore {
-                    *next_explore = t + l;
-                    true
-                } else if t < *next_explore && *next_explore - t < l {
-                    false
-                } else {
-                    // Asked out of order: `t mod l` the slow way, and resynchronise.
-                    *next_explore = t - t % l + l;
-                    t.is_multiple_of(l)
-                }
+                let explores;
+                (explores, *next_explore) = paper_schedule(t, *episode_length, *next_explore);
+                explores
             }
             Explorer::EpsilonGreedy { epsilon, decay } => {
                 let e = *epsilon;
@@ -419,6 +402,25 @@ impl Explorer {
             (false, Some(a)) => (a, false),
             _ => (agent.random_range(0..n_actions), explore),
         }
+    }
+}
+
+/// Move `t` on the paper's schedule (`t mod episode_length == 0` explores), given
+/// `next_explore`, the schedule's next explore move after the last move it was asked about:
+/// whether `t` explores, and the next explore move after `t`. Moves asked about in order need
+/// no division; one asked out of order is decided, and the schedule resynchronised, the slow
+/// way.
+#[inline(always)]
+fn paper_schedule(t: u64, episode_length: u64, next_explore: u64) -> (bool, u64) {
+    if t == next_explore {
+        (true, t + episode_length)
+    } else if t < next_explore && next_explore - t < episode_length {
+        (false, next_explore)
+    } else {
+        (
+            t.is_multiple_of(episode_length),
+            t - t % episode_length + episode_length,
+        )
     }
 }
 
@@ -458,18 +460,23 @@ pub fn greedy_of(values: &[f64], tried: bool, current: Option<usize>) -> Option<
     if !tried {
         return None;
     }
-    // The robot's five actions get a loop of known length, which the compiler unrolls into
-    // straight-line selects; other environments take the general loop.
+    unrolled_for_five(values, |values| greedy_in(values, current))
+}
+
+/// Applies `rule` to one state's action values; for the robot's five actions as an array of
+/// known length, so that the compiler unrolls the rule's loop into straight-line selects
+/// (other environments take the general loop).
+#[inline(always)]
+fn unrolled_for_five<R>(values: &[f64], rule: impl Fn(&[f64]) -> R) -> R {
     match <&[f64; 5]>::try_from(values) {
-        Ok(five) => greedy_in(five, current),
-        Err(_) => greedy_in(values, current),
+        Ok(five) => rule(five),
+        Err(_) => rule(values),
     }
 }
 
 /// [`greedy_of`] of a tried state.
 #[inline(always)]
-fn greedy_in<V: AsRef<[f64]> + ?Sized>(values: &V, current: Option<usize>) -> Option<usize> {
-    let values = values.as_ref();
+fn greedy_in(values: &[f64], current: Option<usize>) -> Option<usize> {
     // One pass: the first maximum, and whether every value equals the first.
     let v0 = values[0];
     let (mut max, mut first, mut all_equal) = (v0, 0, true);
@@ -534,8 +541,9 @@ impl LearningParams {
 #[derive(Debug, Clone)]
 pub struct PaperLearner {
     n_actions: usize,
-    // `Q(s, a)` as `value` gives it, or 0 while untried: the greedy rule only looks at
-    // positive values, so an untried action never competes.
+    // `Q(s, a)` (the mean or the best of `sum`, `count`, `best`), set when it changes; 0
+    // while untried: the greedy rule only looks at positive values, so an untried action
+    // never competes.
     q: Vec<f64>,
     sum: Vec<f64>,
     best: Vec<f64>,
@@ -585,10 +593,7 @@ impl PaperLearner {
     /// `Q(s, a)`, or `None` if `a` was never taken in `s`.
     pub fn value(&self, state: usize, action: usize) -> Option<f64> {
         let i = state * self.n_actions + action;
-        (self.count[i] > 0).then(|| match self.estimate {
-            ValueEstimate::Mean => self.sum[i] / self.count[i] as f64,
-            ValueEstimate::Max => self.best[i],
-        })
+        (self.count[i] > 0).then_some(self.q[i])
     }
 
     /// `n(s, a)`: how often `a` was taken in `s`.
@@ -600,11 +605,7 @@ impl PaperLearner {
     pub fn greedy(&self, state: usize) -> Option<usize> {
         let values = &self.q[state * self.n_actions..(state + 1) * self.n_actions];
         let current = self.policy.get(state);
-        // As in `greedy_of`: a loop of known length for the robot's five actions.
-        match <&[f64; 5]>::try_from(values) {
-            Ok(five) => positive_greedy(five, current),
-            Err(_) => positive_greedy(values, current),
-        }
+        unrolled_for_five(values, |values| positive_greedy(values, current))
     }
 
     /// Records that `action` in `state` earned `reward`, then re-evaluates the greedy policy
@@ -671,8 +672,7 @@ impl Learner for PaperLearner {
 /// largest positive value, kept on `current` if it is among the maxima; `None` if no value
 /// is positive.
 #[inline(always)]
-fn positive_greedy<V: AsRef<[f64]> + ?Sized>(values: &V, current: Option<usize>) -> Option<usize> {
-    let values = values.as_ref();
+fn positive_greedy(values: &[f64], current: Option<usize>) -> Option<usize> {
     let (mut first, mut max) = (0, 0.0);
     for (a, &q) in values.iter().enumerate() {
         if q > max {

@@ -367,9 +367,7 @@ impl AnyLearner {
             )),
         }
     }
-}
 
-impl AnyLearner {
     /// [`run_learning_trial`] with this learner, dispatched once per trial rather than once
     /// per move, so that the trial loop is compiled for the concrete learner.
     pub fn run<E: Environment>(
