@@ -524,50 +524,47 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
     Ok(())
 }
 
+/// The median rate (moves per second) of `parts` timed calls of `part(i)`, each returning
+/// the moves it made: one slow part (another process taking the core) does not decide it.
+fn median_rate(parts: u64, mut part: impl FnMut(u64) -> u64) -> f64 {
+    let mut rates: Vec<f64> = (0..parts)
+        .map(|i| {
+            let t = Instant::now();
+            let moves = part(i);
+            moves as f64 / t.elapsed().as_secs_f64()
+        })
+        .collect();
+    rates.sort_by(f64::total_cmp);
+    rates[rates.len() / 2]
+}
+
 fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
     let config = load(&a.config, |c| a.learner.apply(c))?;
     let learned = learning_trial(&config, 0).history.last().policy.clone();
     let random = Policy::random(SensorState::COUNT);
-    // Every figure is the median of several timed parts, so that one slow part (another
-    // process taking the core) does not decide it.
-    let median = |mut rates: Vec<f64>| {
-        rates.sort_by(f64::total_cmp);
-        rates[rates.len() / 2]
-    };
     const PARTS: u64 = 5;
     let part = a.moves.div_ceil(PARTS);
     let rate = |policy: &Policy| {
         // A short warm-up, then the measurement.
         entrobot_lab::bench::evaluation_loop(&config, policy, part / 20 + 1);
-        median(
-            (0..PARTS)
-                .map(|_| {
-                    let t = Instant::now();
-                    let (moves, _) = entrobot_lab::bench::evaluation_loop(&config, policy, part);
-                    moves as f64 / t.elapsed().as_secs_f64()
-                })
-                .collect(),
-        )
+        median_rate(PARTS, |_| {
+            entrobot_lab::bench::evaluation_loop(&config, policy, part).0
+        })
     };
     let random_rate = rate(&random);
     let learned_rate = rate(&learned);
-    // Learning trials of the configured learner, each with its own streams.
+    // Learning trials of the configured learner, each with its own streams; the warm-up
+    // uses a trial index that is not measured.
     let trials = a.moves.div_ceil(a.learning_moves);
     entrobot_lab::bench::learning_loop(&config, a.learning_moves / 20 + 1, trials);
     let mut policies = 0;
-    let learning_rate = median(
-        (0..trials)
-            .map(|trial| {
-                let t = Instant::now();
-                let n = entrobot_lab::bench::learning_loop(&config, a.learning_moves, trial);
-                let rate = a.learning_moves as f64 / t.elapsed().as_secs_f64();
-                if trial == 0 {
-                    policies = n;
-                }
-                rate
-            })
-            .collect(),
-    );
+    let learning_rate = median_rate(trials, |trial| {
+        let n = entrobot_lab::bench::learning_loop(&config, a.learning_moves, trial);
+        if trial == 0 {
+            policies = n;
+        }
+        a.learning_moves
+    });
     let ratio = learning_rate / random_rate;
     if a.json {
         writeln!(
