@@ -214,15 +214,34 @@ fn invocation(started: Instant) -> Invocation {
     }
 }
 
-/// Runs (or resumes) a job to completion and writes its files; exits 130 when interrupted.
+/// The command that runs jobs of `kind`.
+fn command(kind: JobKind) -> &'static str {
+    match kind {
+        JobKind::Study => "study",
+        JobKind::Sweep => "sweep",
+    }
+}
+
+/// Runs (or resumes) a job of `kind` to completion and writes its files (refusing a
+/// directory that holds the other kind); exits 130 when interrupted.
 fn execute(
     prepared: Result<study::Prepared, StudyError>,
     common: &Common,
-    label: &'static str,
+    kind: JobKind,
     started: Instant,
     out: &mut dyn Write,
 ) -> Result<()> {
+    let label = command(kind);
     let mut prepared = prepared?;
+    let held = prepared.header().job.kind;
+    if held != kind {
+        bail!(
+            "{} holds a {}: resume it with entrobot {} --resume",
+            prepared.dir().display(),
+            command(held),
+            command(held)
+        );
+    }
     let pool = pool(common.threads)?;
     install_handler()?;
     let shard = prepared.header().shard;
@@ -358,15 +377,7 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
             )?)
         }
     };
-    if let Ok(p) = &prepared
-        && p.header().job.kind != JobKind::Study
-    {
-        bail!(
-            "{} holds a sweep: resume it with entrobot sweep --resume",
-            p.dir().display()
-        );
-    }
-    execute(prepared, &a.common, "study", started, out)
+    execute(prepared, &a.common, JobKind::Study, started, out)
 }
 
 pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
@@ -425,15 +436,7 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
             Ok(new_run(plan.job, &a.common, "sweep")?)
         }
     };
-    if let Ok(p) = &prepared
-        && p.header().job.kind != JobKind::Sweep
-    {
-        bail!(
-            "{} holds a study: resume it with entrobot study --resume",
-            p.dir().display()
-        );
-    }
-    execute(prepared, &a.common, "sweep", started, out)
+    execute(prepared, &a.common, JobKind::Sweep, started, out)
 }
 
 pub fn cmd_merge(a: MergeArgs, started: Instant, out: &mut dyn Write) -> Result<()> {

@@ -248,6 +248,17 @@ fn the_manifest_counts_every_simulated_move() {
     assert_eq!(manifest["simulated_moves"], expected);
 }
 
+#[test]
+fn a_study_is_not_resumed_as_a_sweep() {
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("st");
+    study(&dir, &[]);
+    refused(
+        &["sweep", "--resume", s(&dir)],
+        &["holds a study", "entrobot study --resume"],
+    );
+}
+
 fn record_lines(dir: &Path) -> usize {
     std::fs::read_to_string(dir.join("records.jsonl"))
         .map(|t| t.matches('\n').count())
