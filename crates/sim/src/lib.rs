@@ -23,6 +23,7 @@
 //! Lengths in cm, angles in radians (counter-clockwise from +x), rewards in points.
 #![deny(missing_docs)]
 
+pub mod body;
 pub mod env;
 pub mod learner;
 pub mod learners;
@@ -32,6 +33,7 @@ pub mod rollout;
 pub mod seeding;
 pub mod world;
 
+pub use body::body_corners;
 pub use env::{Environment, Step};
 pub use learner::{
     ExplorationKind, Explorer, Learner, LearnerKind, LearnerParams, LearningParams, LearningStep,

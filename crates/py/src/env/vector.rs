@@ -1,0 +1,166 @@
+//! `VecCore`, the engine of `entrobot.RobotVectorEnv`: numpy arrays in and out, every robot
+//! stepped inside Rust.
+
+use entrobot_sim::{Action, Environment, RobotWorld, StreamKind, StreamPath, stream_seed};
+use numpy::{PyReadonlyArray1, PyReadwriteArray1};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+use crate::config::config_of;
+use crate::value_error;
+
+/// `n` robots stepped in one call: the engine of `entrobot.RobotVectorEnv` (autoreset
+/// `NEXT_STEP`: a robot whose episode ended is reset by the next `step`, its action ignored).
+#[pyclass(module = "entrobot._entrobot")]
+pub(crate) struct VecCore {
+    worlds: Vec<RobotWorld>,
+    t: Vec<u64>,
+    needs_reset: Vec<bool>,
+    max_moves: u64,
+}
+
+fn slice_mut<'a, T: numpy::Element>(
+    a: &'a mut PyReadwriteArray1<'_, T>,
+    n: usize,
+    what: &str,
+) -> PyResult<&'a mut [T]> {
+    let s = a
+        .as_slice_mut()
+        .map_err(|_| PyValueError::new_err(format!("{what}: must be a contiguous array")))?;
+    if s.len() != n {
+        return Err(PyValueError::new_err(format!(
+            "{what}: {} values for {n} robots",
+            s.len()
+        )));
+    }
+    Ok(s)
+}
+
+#[pymethods]
+impl VecCore {
+    #[new]
+    fn new(config_json: &str, num_envs: usize, max_moves: u64) -> PyResult<Self> {
+        let config = config_of(config_json, "RobotVectorEnv")?;
+        let world = RobotWorld::new(&config.world).map_err(value_error)?;
+        Ok(VecCore {
+            worlds: vec![world; num_envs],
+            t: vec![0; num_envs],
+            needs_reset: vec![false; num_envs],
+            max_moves,
+        })
+    }
+
+    #[getter]
+    fn num_envs(&self) -> usize {
+        self.worlds.len()
+    }
+
+    /// Resets every robot with its master seed; writes the observations and poses.
+    fn reset(
+        &mut self,
+        seeds: PyReadonlyArray1<'_, u64>,
+        mut obs: PyReadwriteArray1<'_, i64>,
+        mut x: PyReadwriteArray1<'_, f64>,
+        mut y: PyReadwriteArray1<'_, f64>,
+        mut heading: PyReadwriteArray1<'_, f64>,
+    ) -> PyResult<()> {
+        let n = self.worlds.len();
+        let seeds = seeds.as_slice().map_err(value_error)?;
+        if seeds.len() != n {
+            return Err(PyValueError::new_err(format!(
+                "{} seeds for {n} robots",
+                seeds.len()
+            )));
+        }
+        let obs = slice_mut(&mut obs, n, "obs")?;
+        let x = slice_mut(&mut x, n, "x")?;
+        let y = slice_mut(&mut y, n, "y")?;
+        let heading = slice_mut(&mut heading, n, "heading")?;
+        for i in 0..n {
+            let w = &mut self.worlds[i];
+            obs[i] = w.reset(stream_seed(
+                seeds[i],
+                StreamKind::World,
+                StreamPath::Learning { trial: 0 },
+            )) as i64;
+            let p = w.pose();
+            (x[i], y[i], heading[i]) = (p.x, p.y, p.heading);
+            self.t[i] = 0;
+            self.needs_reset[i] = false;
+        }
+        Ok(())
+    }
+
+    /// One step of every robot; a robot whose episode ended at the previous step is reset with
+    /// `pending_seeds[i]` instead (reward 0, not truncated). Returns how many robots
+    /// were truncated by this step.
+    #[allow(clippy::too_many_arguments)]
+    fn step(
+        &mut self,
+        actions: PyReadonlyArray1<'_, i64>,
+        pending_seeds: PyReadonlyArray1<'_, u64>,
+        mut obs: PyReadwriteArray1<'_, i64>,
+        mut reward: PyReadwriteArray1<'_, f64>,
+        mut truncated: PyReadwriteArray1<'_, bool>,
+        mut x: PyReadwriteArray1<'_, f64>,
+        mut y: PyReadwriteArray1<'_, f64>,
+        mut heading: PyReadwriteArray1<'_, f64>,
+    ) -> PyResult<usize> {
+        let n = self.worlds.len();
+        let actions = actions
+            .as_slice()
+            .map_err(|_| PyValueError::new_err("actions: must be a contiguous array"))?;
+        let pending = pending_seeds.as_slice().map_err(value_error)?;
+        if actions.len() != n || pending.len() != n {
+            return Err(PyValueError::new_err(format!(
+                "actions: {} values for {n} robots",
+                actions.len()
+            )));
+        }
+        if let Some(i) = (0..n).find(|&i| !self.needs_reset[i] && !(0..5).contains(&actions[i])) {
+            return Err(PyValueError::new_err(format!(
+                "actions[{i}] = {} is not in Discrete(5): the actions are 0=F 1=L 2=R 3=A 4=N",
+                actions[i]
+            )));
+        }
+        let obs = slice_mut(&mut obs, n, "obs")?;
+        let reward = slice_mut(&mut reward, n, "reward")?;
+        let truncated = slice_mut(&mut truncated, n, "truncated")?;
+        let x = slice_mut(&mut x, n, "x")?;
+        let y = slice_mut(&mut y, n, "y")?;
+        let heading = slice_mut(&mut heading, n, "heading")?;
+        let mut count = 0;
+        for i in 0..n {
+            let w = &mut self.worlds[i];
+            if self.needs_reset[i] {
+                obs[i] = w.reset(stream_seed(
+                    pending[i],
+                    StreamKind::World,
+                    StreamPath::Learning { trial: 0 },
+                )) as i64;
+                reward[i] = 0.0;
+                truncated[i] = false;
+                self.t[i] = 0;
+                self.needs_reset[i] = false;
+                let p = w.pose();
+                (x[i], y[i], heading[i]) = (p.x, p.y, p.heading);
+            } else {
+                let s = w.step_action(Action::ALL[actions[i] as usize]);
+                obs[i] = s.state as i64;
+                reward[i] = s.reward;
+                self.t[i] += 1;
+                let done = self.t[i] >= self.max_moves;
+                truncated[i] = done;
+                self.needs_reset[i] = done;
+                count += done as usize;
+                (x[i], y[i], heading[i]) = (s.info.x, s.info.y, s.info.heading);
+            }
+        }
+        Ok(count)
+    }
+
+    /// Moves made since each robot's last reset.
+    fn moves(&self) -> Vec<u64> {
+        self.t.clone()
+    }
+}

@@ -1,0 +1,135 @@
+//! Backs `entrobot.lab`: `learn`, `evaluate` and `reproduce`, JSON text out (parsed by the
+//! Python side into dicts and lists of records).
+
+use entrobot_lab::documents;
+use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
+use entrobot_lab::measures::Measure;
+use entrobot_sim::{Action, Policy, SensorState};
+use pyo3::prelude::*;
+use serde_json::{Map, Value, json};
+
+use crate::config::config_of;
+use crate::value_error;
+
+// The rows of learning.csv as JSON records.
+fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<Value> {
+    trial
+        .steps
+        .iter()
+        .map(|s| {
+            json!({
+                "t": s.t,
+                "x": s.before.x,
+                "y": s.before.y,
+                "heading": s.before.heading,
+                "state": s.state,
+                "state_name": SensorState::from_bits(s.state as u8).name(),
+                "explore": s.explore,
+                "action": Action::ALL[s.action].letter(),
+                "reward": s.reward,
+                "policy": s.policy,
+            })
+        })
+        .collect()
+}
+
+/// One learning trial: the CLI's `learn --json` document plus every move (`steps`, the rows
+/// of learning.csv).
+#[pyfunction]
+fn learn(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<String> {
+    let config = config_of(config_json, "learn")?;
+    let doc = py.detach(|| {
+        let t = learning_trial(&config, trial);
+        let mut doc = documents::learning_document(&config, &t);
+        doc["trial"] = json!(trial);
+        doc["steps"] = json!(step_records(&t));
+        doc
+    });
+    serde_json::to_string(&doc).map_err(value_error)
+}
+
+/// Frozen runs of one policy: the CLI's `evaluate --json` document plus every run's measures.
+#[pyfunction]
+fn evaluate(py: Python<'_>, policy: &str, config_json: &str) -> PyResult<String> {
+    let policy = Policy::parse_robot(policy).map_err(|e| value_error(format!("policy: {e}")))?;
+    let config = config_of(config_json, "evaluate")?;
+    let doc = py.detach(|| {
+        let eval = evaluate_policies(&config, 0, &[(0, &policy)])
+            .pop()
+            .expect("one policy in, one out");
+        let runs: Vec<Value> = eval
+            .runs
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let mut m = Map::new();
+                m.insert("run".into(), json!(i));
+                for x in Measure::ALL {
+                    m.insert(x.key().into(), json!(r.get(x)));
+                }
+                Value::Object(m)
+            })
+            .collect();
+        let mut doc = documents::evaluation_document(&config, &policy, &eval);
+        doc["run_measures"] = json!(runs);
+        doc
+    });
+    serde_json::to_string(&doc).map_err(value_error)
+}
+
+/// The paper's experiment: configuration, policy history, per-policy measures (records like
+/// summary.csv), per-run measures (records like runs.csv), learning moves and the findings.
+#[pyfunction]
+fn reproduce_json(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<String> {
+    let config = config_of(config_json, "reproduce")?;
+    let doc = py.detach(|| {
+        let rep = reproduce(&config, trial);
+        let mut summary = Vec::new();
+        let mut runs = Vec::new();
+        for p in &rep.policies {
+            let mut m = Map::new();
+            m.insert("policy".into(), json!(p.record.number));
+            m.insert("first_move".into(), json!(p.record.first_move));
+            m.insert("T".into(), json!(p.record.moves));
+            m.insert("spec".into(), json!(p.record.policy.robot_spec()));
+            for x in Measure::ALL {
+                let e = p.evaluation.estimate(x);
+                m.insert(
+                    format!("{}_first", x.key()),
+                    json!(p.evaluation.first().get(x)),
+                );
+                m.insert(format!("{}_mean", x.key()), json!(e.mean));
+                m.insert(format!("{}_ci95", x.key()), json!(e.half_width()));
+            }
+            m.insert("predicted_H_action".into(), json!(p.prediction.h_action));
+            summary.push(Value::Object(m));
+            for (i, r) in p.evaluation.runs.iter().enumerate() {
+                let mut m = Map::new();
+                m.insert("policy".into(), json!(p.record.number));
+                m.insert("run".into(), json!(i));
+                for x in Measure::ALL {
+                    m.insert(x.key().into(), json!(r.get(x)));
+                }
+                runs.push(Value::Object(m));
+            }
+        }
+        json!({
+            "config": serde_json::to_value(&rep.config).unwrap_or(Value::Null),
+            "seed": rep.config.seed,
+            "trial": rep.trial,
+            "policies": documents::policy_records(&rep.learning.history),
+            "summary": summary,
+            "runs": runs,
+            "learning": step_records(&rep.learning),
+            "findings": serde_json::to_value(&rep.findings).unwrap_or(Value::Null),
+        })
+    });
+    serde_json::to_string(&doc).map_err(value_error)
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(learn, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(reproduce_json, m)?)?;
+    Ok(())
+}
