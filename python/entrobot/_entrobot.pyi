@@ -6,6 +6,7 @@ import numpy as np
 import numpy.typing as npt
 
 __version__: str
+BUILD_ID: str
 
 def config_keys() -> list[tuple[str, str, str]]: ...
 def validate_config(json_text: str, origin: str) -> str: ...

@@ -33,5 +33,8 @@ fn _entrobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     info::register(m)?;
     lab::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    // The hash of the sources this extension is built from (build.rs); the Python package
+    // compares it with the one written beside its own files.
+    m.add("BUILD_ID", env!("ENTROBOT_BUILD_ID"))?;
     Ok(())
 }
