@@ -7,15 +7,23 @@ non-negative symbols; a 2-D array is an ensemble, one run per row: counts pool o
 windows never cross from one run into the next. Local values come back as a numpy array of the
 input's dimensionality (one row per run for 2-D input). Errors are ``ValueError`` with the Rust
 message.
+
+Conditional measures name the condition by keyword: ``conditional_entropy(x, given=y)`` is
+``H(x | y)``, ``conditional_mutual_info(x, y, given=z)`` is ``I(x; y | z)`` and
+``transfer_entropy(source, target, k, given=c)`` conditions on ``c``. (PyInform's
+``conditional_entropy(xs, ys)`` is ``H(ys | xs)``, condition first: to port PyInform code
+unchanged, use :mod:`entrobot.compat.pyinform`.)
 """
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
 
 from . import _entrobot
+from ._local import combine, local_cmi, local_entropy, windows
 
 __all__ = [
     "ESTIMATORS",
@@ -24,6 +32,7 @@ __all__ = [
     "block_entropy",
     "block_entropy_rate",
     "conditional_entropy",
+    "conditional_mutual_info",
     "entropy",
     "entropy_rate",
     "excess_entropy",
@@ -80,27 +89,6 @@ def _check_k(k: Any, name: str = "k") -> int:
     return k
 
 
-def _windows(a: np.ndarray, length: int) -> np.ndarray:
-    """Codes of every window of ``length`` of each run (rows kept), as one int per window."""
-    b = int(max(2, int(a.max()) + 1)) if a.size else 2
-    n = a.shape[1] - length + 1
-    codes = np.zeros((a.shape[0], max(n, 0)), dtype=np.float64 if b**length >= 2**62 else np.int64)
-    for j in range(length):
-        codes = codes * b + a[:, j : j + n]
-    return codes
-
-
-def _local_from_codes(joint: np.ndarray, cond: np.ndarray | None) -> np.ndarray:
-    """``-log2 p(joint)`` or ``-log2 p(joint | cond)`` per window, pooled over runs."""
-    _, inv, cnt = np.unique(joint.ravel(), return_inverse=True, return_counts=True)
-    p = cnt[inv] / joint.size
-    if cond is None:
-        return (-np.log2(p)).reshape(joint.shape)
-    _, cinv, ccnt = np.unique(cond.ravel(), return_inverse=True, return_counts=True)
-    pc = ccnt[cinv] / cond.size
-    return (-np.log2(p / pc)).reshape(joint.shape) + 0.0
-
-
 def entropy(series: Any, estimator: str = "plugin") -> float:
     """Entropy ``H(X)`` of the symbols, with an estimator of :data:`ESTIMATORS`."""
     a, _ = _as_series(series)
@@ -114,7 +102,7 @@ def block_entropy(series: Any, k: int, local: bool = False) -> float | np.ndarra
     value = _entrobot.block_entropy(a, k)
     if not local:
         return value
-    loc = _local_from_codes(_windows(a, k), None)
+    loc = local_entropy(windows(a, k))
     return loc[0] if one_d else loc
 
 
@@ -137,7 +125,10 @@ def entropy_rate(series: Any, k: int, local: bool = False) -> float | np.ndarray
     value = _entrobot.entropy_rate(a, k)
     if not local:
         return value
-    loc = _local_from_codes(_windows(a, k + 1), _windows(a[:, :-1], k) if k else None)
+    # h(next | past) = h(past, next) − h(past)
+    loc = local_entropy(windows(a, k + 1))
+    if k:
+        loc = loc - local_entropy(windows(a[:, :-1], k))
     return loc[0] if one_d else loc
 
 
@@ -164,22 +155,99 @@ def mutual_info(xs: Any, ys: Any, local: bool = False) -> float | np.ndarray:
     return _entrobot.mutual_info(a, b)
 
 
-def conditional_entropy(xs: Any, ys: Any, local: bool = False) -> float | np.ndarray:
-    """Conditional entropy ``H(X | Y)`` (PyInform's argument order)."""
-    a, b, one_d = _pair(xs, ys, "xs", "ys")
+def _given(caller: str, args: tuple[Any, ...], given: Any, local: Any) -> tuple[Any, Any]:
+    """The condition of a conditional measure: the ``given`` keyword, or (deprecated) the old
+    positional form ``caller(x, y[, local])``."""
+    if args:
+        if given is not None or len(args) > 2:
+            raise TypeError(f"{caller}() takes the condition once, as given=")
+        warnings.warn(
+            f"{caller}(x, y) is deprecated: write {caller}(x, given=y) (the same H(x | y))",
+            DeprecationWarning,
+            stacklevel=3,
+        )
+        given = args[0]
+        if len(args) == 2:
+            local = args[1]
+    if given is None:
+        raise TypeError(f"{caller}() missing the keyword argument 'given' (the condition)")
+    return given, local
+
+
+def _condition(given: Any, like: np.ndarray) -> np.ndarray:
+    c, _ = _as_series(given, "given")
+    if c.shape != like.shape:
+        raise ValueError(f"given: shape {c.shape} differs from {like.shape}")
+    return c
+
+
+def conditional_entropy(
+    x: Any, *args: Any, given: Any = None, local: bool = False
+) -> float | np.ndarray:
+    """Conditional entropy ``H(x | given) = H(x, given) − H(given)``, in bits: what is left
+    unknown of ``x`` once ``given`` is known.
+
+    >>> conditional_entropy([0, 0, 1, 1], given=[0, 1, 0, 1])  # independent: H(x)
+    1.0
+    >>> conditional_entropy([0, 0, 1, 1], given=[0, 0, 1, 1])  # x is a function of given
+    0.0
+
+    The positional form ``conditional_entropy(x, y)`` (the same ``H(x | y)``) is deprecated
+    and warns. PyInform's ``conditional_entropy(xs, ys)`` is ``H(ys | xs)``, the other way
+    round.
+    """
+    given, local = _given("conditional_entropy", args, given, local)
+    a, b, one_d = _pair(x, given, "x", "given")
     value = _entrobot.conditional_entropy(a, b)
     if not local:
         return value
-    base = int(max(2, int(a.max()) + 1)) if a.size else 2
-    joint = b.astype(np.int64) * base + a
-    loc = _local_from_codes(joint, b.astype(np.int64))
+    # h(x | y) = h(x, y) − h(y)
+    loc = local_entropy(combine([a, b])) - local_entropy(b)
     return loc[0] if one_d else loc
 
 
-def transfer_entropy(source: Any, target: Any, k: int, local: bool = False) -> float | np.ndarray:
-    """Transfer entropy ``source → target`` with target history ``k``."""
+def conditional_mutual_info(x: Any, y: Any, *, given: Any) -> float:
+    """Conditional mutual information ``I(x; y | given)``, in bits.
+
+    >>> conditional_mutual_info([0, 1, 0, 1], [0, 1, 1, 0], given=[0, 0, 1, 1])
+    1.0
+    """
+    a, b, _ = _pair(x, y, "x", "y")
+    c = _condition(given, a)
+    dtype = np.promote_types(a.dtype, c.dtype)
+    return _entrobot.conditional_mutual_info(a.astype(dtype), b.astype(dtype), c.astype(dtype))
+
+
+def transfer_entropy(
+    source: Any, target: Any, k: int, local: bool = False, *, given: Any = None
+) -> float | np.ndarray:
+    """Transfer entropy ``source → target`` with target history ``k``:
+    ``I(source_{t−1}; target_t | target^(k)_{t−1})``, in bits; with ``given=c`` (a series
+    shaped like the target) the conditional transfer entropy
+    ``I(source_{t−1}; target_t | target^(k)_{t−1}, c_{t−1})``.
+
+    >>> source = [0, 1, 1, 0, 1, 0, 0, 1, 1, 0]
+    >>> target = [0] + source[:-1]  # the source, one step later
+    >>> round(transfer_entropy(source, target, 1), 6)
+    0.983861
+    >>> transfer_entropy(source, target, 1, given=source)  # the source itself: nothing left
+    0.0
+    """
     k = _check_k(k)
     a, b, one_d = _pair(source, target, "source", "target")
+    if given is None:
+        if local:
+            return _shape_local(_entrobot.local_transfer_entropy(a, b, k), a.shape[0], one_d)
+        return _entrobot.transfer_entropy(a, b, k)
+    c = _condition(given, b)
     if local:
-        return _shape_local(_entrobot.local_transfer_entropy(a, b, k), a.shape[0], one_d)
-    return _entrobot.transfer_entropy(a, b, k)
+        n = a.shape[1]
+        if k == 0 or n <= k:
+            _entrobot.transfer_entropy(a, b, k)  # the core's error for this k
+        past = windows(b[:, :-1], k)
+        loc = local_cmi(a[:, k - 1 : n - 1], b[:, k:], combine([past, c[:, k - 1 : n - 1]]))
+        return loc[0] if one_d else loc
+    dtype = np.promote_types(a.dtype, c.dtype)
+    return _entrobot.conditional_transfer_entropy(
+        a.astype(dtype), b.astype(dtype), c.astype(dtype), k
+    )

@@ -64,8 +64,8 @@ def test_pair(small):
     xs, ys = c["xs"], c["ys"]
     close(info.mutual_info(xs, ys), v["MI"])
     close(info.mutual_info(xs, ys, local=True).mean(), v["MI"])
-    close(info.conditional_entropy(ys, xs), v["H_y_given_x"])
-    close(info.conditional_entropy(ys, xs, local=True).mean(), v["H_y_given_x"])
+    close(info.conditional_entropy(ys, given=xs), v["H_y_given_x"])
+    close(info.conditional_entropy(ys, given=xs, local=True).mean(), v["H_y_given_x"])
     close(info.transfer_entropy(xs, ys, 1), v["TE_x_to_y_k1"])
     close(info.transfer_entropy(xs, ys, 1, local=True).mean(), v["TE_x_to_y_k1"])
 

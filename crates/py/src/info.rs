@@ -194,6 +194,143 @@ fn local_transfer_entropy(
         .map_err(value_error))
 }
 
+macro_rules! with_three {
+    ($d1:expr, $d2:expr, $d3:expr, |$e1:ident, $e2:ident, $e3:ident| $body:expr) => {
+        match (&$d1, &$d2, &$d3) {
+            (Data::U8(a), Data::U8(b), Data::U8(c)) => {
+                let ($e1, $e2, $e3) = (
+                    Ensemble::new(rows(a)?),
+                    Ensemble::new(rows(b)?),
+                    Ensemble::new(rows(c)?),
+                );
+                $body
+            }
+            (Data::U32(a), Data::U32(b), Data::U32(c)) => {
+                let ($e1, $e2, $e3) = (
+                    Ensemble::new(rows(a)?),
+                    Ensemble::new(rows(b)?),
+                    Ensemble::new(rows(c)?),
+                );
+                $body
+            }
+            (Data::U64(a), Data::U64(b), Data::U64(c)) => {
+                let ($e1, $e2, $e3) = (
+                    Ensemble::new(rows(a)?),
+                    Ensemble::new(rows(b)?),
+                    Ensemble::new(rows(c)?),
+                );
+                $body
+            }
+            _ => Err(PyTypeError::new_err(
+                "the three series must have the same dtype",
+            )),
+        }
+    };
+}
+
+/// `I(X; Y | Z)`.
+#[pyfunction]
+fn conditional_mutual_info(
+    x: &Bound<'_, PyAny>,
+    y: &Bound<'_, PyAny>,
+    z: &Bound<'_, PyAny>,
+) -> PyResult<f64> {
+    let (a, b, c) = (data(x, "x")?, data(y, "y")?, data(z, "given")?);
+    with_three!(a, b, c, |p, q, r| info::conditional_mutual_information(
+        &p, &q, &r
+    )
+    .map_err(value_error))
+}
+
+/// `source → target | condition` with target history `k`.
+#[pyfunction]
+fn conditional_transfer_entropy(
+    source: &Bound<'_, PyAny>,
+    target: &Bound<'_, PyAny>,
+    condition: &Bound<'_, PyAny>,
+    k: usize,
+) -> PyResult<f64> {
+    let (a, b, c) = (
+        data(source, "source")?,
+        data(target, "target")?,
+        data(condition, "given")?,
+    );
+    with_three!(a, b, c, |p, q, r| info::conditional_transfer_entropy(
+        &p, &q, &r, k
+    )
+    .map_err(value_error))
+}
+
+/// Plug-in entropy in bits of a histogram (event counts).
+#[pyfunction]
+fn plugin_entropy_counts(counts: Vec<u64>) -> f64 {
+    info::plugin_entropy(&counts)
+}
+
+// Relative entropy as Inform defines it (`inform_shannon_re`), until `entrobot-info` has its
+// own: NaN for an empty histogram, histograms of different sizes, or an event of `p` that `q`
+// never saw.
+/// `D(p || q)` in bits of two histograms of the same events.
+#[pyfunction]
+fn relative_entropy_counts(p: Vec<u64>, q: Vec<u64>) -> f64 {
+    let (np, nq) = (p.iter().sum::<u64>(), q.iter().sum::<u64>());
+    if np == 0 || nq == 0 || p.len() != q.len() {
+        return f64::NAN;
+    }
+    let mut re = 0.0;
+    for (&a, &b) in p.iter().zip(&q) {
+        if a != 0 && b == 0 {
+            return f64::NAN;
+        }
+        if a != 0 {
+            let (u, v) = (a as f64 / np as f64, b as f64 / nq as f64);
+            re += u * (u / v).log2();
+        }
+    }
+    re
+}
+
+/// The histograms of the states `0..b` of two series.
+fn state_histograms(
+    x: &Bound<'_, PyAny>,
+    y: &Bound<'_, PyAny>,
+    b: usize,
+) -> PyResult<[Vec<u64>; 2]> {
+    let (a, c) = (data(x, "xs")?, data(y, "ys")?);
+    let mut h = with_two!(a, c, |p, q| Ok::<_, PyErr>([
+        info::histogram(&p).map_err(value_error)?,
+        info::histogram(&q).map_err(value_error)?,
+    ]))?;
+    for v in &mut h {
+        v.resize(b.max(v.len()), 0);
+        v.truncate(b);
+    }
+    Ok(h)
+}
+
+/// `D(p_x || p_y)` in bits of the state distributions of two series, states `0..b`.
+#[pyfunction]
+fn relative_entropy(x: &Bound<'_, PyAny>, y: &Bound<'_, PyAny>, b: usize) -> PyResult<f64> {
+    let [p, q] = state_histograms(x, y, b)?;
+    Ok(relative_entropy_counts(p, q))
+}
+
+/// `log2 p_x(s) / p_y(s)` for each state `s` of `0..b` (Inform's local relative entropy: ±∞
+/// or NaN where a count is zero).
+#[pyfunction]
+fn local_relative_entropy(
+    x: &Bound<'_, PyAny>,
+    y: &Bound<'_, PyAny>,
+    b: usize,
+) -> PyResult<Vec<f64>> {
+    let [p, q] = state_histograms(x, y, b)?;
+    // Both series have the same length, so the ratio of counts is the ratio of probabilities.
+    Ok(p.iter()
+        .zip(&q)
+        .map(|(&u, &v)| (u as f64 / v as f64).log2())
+        .collect())
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(estimators, m)?)?;
     m.add_function(wrap_pyfunction!(entropy, m)?)?;
@@ -209,5 +346,11 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(conditional_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(transfer_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(local_transfer_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(conditional_mutual_info, m)?)?;
+    m.add_function(wrap_pyfunction!(conditional_transfer_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(plugin_entropy_counts, m)?)?;
+    m.add_function(wrap_pyfunction!(relative_entropy_counts, m)?)?;
+    m.add_function(wrap_pyfunction!(relative_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(local_relative_entropy, m)?)?;
     Ok(())
 }

@@ -1,0 +1,31 @@
+"""Block entropy ``H(k)`` of the overlapping windows of ``k`` states (PyInform's
+``pyinform.blockentropy``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import _entrobot
+from ._core import check_history, local_entropy, runs, symbols, ulong, windows
+
+
+def block_entropy(series, k, local=False):
+    """Block entropy of ``series`` (1-D, or 2-D: one run per row) with block size ``k``, in
+    bits; ``local=True`` gives one value per window, shape ``(n, m − k + 1)``.
+
+    >>> block_entropy([0, 0, 1, 1, 1, 1, 0, 0, 0], k=2)  # doctest: +ELLIPSIS
+    1.81127...
+    """
+    xs = np.ascontiguousarray(series, np.int32)
+    if xs.ndim == 0:
+        raise ValueError("empty timeseries")
+    elif xs.ndim > 2:
+        raise ValueError("dimension greater than 2")
+    b = max(2, np.amax(xs) + 1)
+    n, m = runs(xs)
+    k = ulong(k)
+    check_history(xs, n, m, b, k)
+    a = symbols(xs)
+    if local is True:
+        return local_entropy(windows(a, k))
+    return _entrobot.block_entropy(a, k)

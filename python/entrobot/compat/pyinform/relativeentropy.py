@@ -1,0 +1,32 @@
+"""Relative entropy (Kullback–Leibler divergence) of the state distributions of two series
+(PyInform's ``pyinform.relativeentropy``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ... import _entrobot
+from ._core import check_negative, symbols
+
+
+def relative_entropy(xs, ys, local=False):
+    """``D(p_xs || p_ys)`` of the distributions of states of ``xs`` and ``ys`` (same shape;
+    2-D arrays are pooled), in bits: NaN where ``ys`` never takes a state that ``xs`` takes.
+    ``local=True`` gives ``log2 p_xs(s) / p_ys(s)`` for every state ``s`` of ``0 … b − 1``
+    (``b`` one more than the largest state of either series): an array of length ``b``.
+
+    >>> relative_entropy([0, 0, 1, 1, 1, 1, 0, 0, 0], [1, 0, 0, 1, 0, 0, 1, 0, 0])  # doctest: +ELLIPSIS
+    0.03833...
+    """
+    us = np.ascontiguousarray(xs, dtype=np.int32)
+    vs = np.ascontiguousarray(ys, dtype=np.int32)
+    if us.shape != vs.shape:
+        raise ValueError("timeseries lengths do not match")
+    b = max(2, np.amax(us) + 1, np.amax(vs) + 1)
+    check_negative(us, vs)
+    a, c = symbols(us.reshape(-1)), symbols(vs.reshape(-1))
+    dtype = np.promote_types(a.dtype, c.dtype)
+    a, c = a.astype(dtype), c.astype(dtype)
+    if local is True:
+        return np.asarray(_entrobot.local_relative_entropy(a, c, int(b)), dtype=np.float64)
+    return _entrobot.relative_entropy(a, c, int(b))
