@@ -10,11 +10,13 @@
 //! holding only the observed states.
 
 use std::collections::HashMap;
-use std::sync::OnceLock;
 
-use crate::entropy::{Estimator, estimate_nonzero};
+use crate::entropy::{Estimator, estimate_nonzero, plugin_from_iter};
 use crate::error::{InfoError, Result};
-use crate::symbol::{Runs, VarRuns, alphabet_of, var_runs_of};
+use crate::kernel::{
+    CHUNK, Comp, Var, check_aligned, chunk_codes, chunks, comp_radices, count_bytes, count_dense,
+};
+use crate::symbol::{Runs, VarRuns};
 
 /// Largest number of joint states stored as a dense table (2^22); larger spaces are sparse.
 pub const DENSE_LIMIT: u64 = 1 << 22;
@@ -127,6 +129,17 @@ impl JointCounts {
     /// # Errors
     /// [`InfoError::EmptySeries`], [`InfoError::MismatchedLengths`],
     /// [`InfoError::StateSpaceTooLarge`].
+    ///
+    /// ```
+    /// use entrobot_info::JointCounts;
+    /// let x = [0u8, 1, 2, 3];
+    /// let parity = [0u8, 1, 0, 1];
+    /// let j = JointCounts::of_series(&[&x[..], &parity[..]])?;
+    /// assert_eq!(j.radices(), &[4, 2]);
+    /// assert_eq!(j.mutual_information(&[0], &[1])?, 1.0);
+    /// assert_eq!(j.marginal(&[1])?.entropy(), 1.0);
+    /// # Ok::<(), entrobot_info::InfoError>(())
+    /// ```
     pub fn of_series<R: Runs + ?Sized>(vars: &[&R]) -> Result<Self> {
         let v: Vec<Var<'_>> = vars.iter().map(|r| Var::new(*r)).collect::<Result<_>>()?;
         let comps: Vec<Comp> = (0..v.len())
@@ -306,10 +319,13 @@ impl JointCounts {
     /// Adds the counts of `other` (same radices) to `self`.
     ///
     /// # Errors
-    /// [`InfoError::Incompatible`] if the radices differ.
+    /// [`InfoError::IncompatibleShapes`] if the radices differ.
     pub fn merge(&mut self, other: &JointCounts) -> Result<()> {
         if self.radices != other.radices {
-            return Err(InfoError::Incompatible("histograms with different radices"));
+            return Err(InfoError::IncompatibleShapes {
+                left: self.radices.clone(),
+                right: other.radices.clone(),
+            });
         }
         for (code, n) in other.nonzero() {
             self.add_unchecked(code, n);
@@ -319,216 +335,7 @@ impl JointCounts {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Plug-in entropy kernel.
-
-const XLOGX_TABLE: usize = 4096;
-
-fn xlogx_table() -> &'static [f64] {
-    static T: OnceLock<Vec<f64>> = OnceLock::new();
-    T.get_or_init(|| {
-        (0..XLOGX_TABLE)
-            .map(|c| {
-                if c < 2 {
-                    0.0
-                } else {
-                    let c = c as f64;
-                    c * c.log2()
-                }
-            })
-            .collect()
-    })
-}
-
-/// `c · log2 c` (0 for c ≤ 1), from a table for small counts.
-#[inline]
-pub(crate) fn xlog2x(c: u64, table: &[f64]) -> f64 {
-    if (c as usize) < table.len() {
-        table[c as usize]
-    } else {
-        let c = c as f64;
-        c * c.log2()
-    }
-}
-
-/// Plug-in entropy in bits of counts summing to `total`: `log2 n − (1/n) Σ c log2 c`.
-/// Exactly `0.0` when at most one count is non-zero.
-pub(crate) fn plugin_from_iter<I: Iterator<Item = u64>>(counts: I, total: u64) -> f64 {
-    if total == 0 {
-        return 0.0;
-    }
-    let t = xlogx_table();
-    let mut s = 0.0;
-    let mut occupied = 0usize;
-    for c in counts {
-        if c > 0 {
-            occupied += 1;
-            s += xlog2x(c, t);
-        }
-    }
-    if occupied <= 1 {
-        return 0.0;
-    }
-    let nf = total as f64;
-    let h = nf.log2() - s / nf;
-    if h <= 0.0 { 0.0 } else { h }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Window-counting engine.
-
-/// A variable: its runs and alphabet.
-#[derive(Debug, Clone)]
-pub(crate) struct Var<'a> {
-    pub runs: VarRuns<'a>,
-    pub base: u64,
-}
-
-impl<'a> Var<'a> {
-    pub(crate) fn new<R: Runs + ?Sized>(r: &'a R) -> Result<Self> {
-        let runs = var_runs_of(r);
-        if runs.n_runs() == 0 {
-            return Err(InfoError::EmptySeries);
-        }
-        let base = alphabet_of(&runs, r.declared_alphabet())?;
-        Ok(Var { runs, base })
-    }
-
-    pub(crate) fn longest(&self) -> usize {
-        (0..self.runs.n_runs())
-            .map(|i| self.runs.run_len(i))
-            .max()
-            .unwrap_or(0)
-    }
-}
-
-/// Checks that all variables have the same number of runs and the same run lengths.
-pub(crate) fn check_aligned(vars: &[Var<'_>]) -> Result<()> {
-    let first = &vars[0].runs;
-    for v in &vars[1..] {
-        if v.runs.n_runs() != first.n_runs() {
-            return Err(InfoError::MismatchedLengths {
-                left: first.n_runs(),
-                right: v.runs.n_runs(),
-            });
-        }
-        for i in 0..first.n_runs() {
-            if v.runs.run_len(i) != first.run_len(i) {
-                return Err(InfoError::MismatchedLengths {
-                    left: first.run_len(i),
-                    right: v.runs.run_len(i),
-                });
-            }
-        }
-    }
-    Ok(())
-}
-
-/// One component of a window: symbols `var[t + offset .. t + offset + len]` of the window
-/// starting at `t`, coded base `alphabet(var)` into one digit group of radix `b^len`.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Comp {
-    pub var: usize,
-    pub offset: usize,
-    pub len: usize,
-}
-
-pub(crate) fn comp_radices(vars: &[Var<'_>], comps: &[Comp]) -> Result<Vec<u64>> {
-    comps
-        .iter()
-        .map(|c| {
-            vars[c.var]
-                .base
-                .checked_pow(c.len as u32)
-                .ok_or(InfoError::StateSpaceTooLarge)
-        })
-        .collect()
-}
-
-/// Number of windows of length `span` over the runs: `Σ_r max(0, n_r − span + 1)`.
-pub(crate) fn n_windows(v: &Var<'_>, span: usize) -> u64 {
-    (0..v.runs.n_runs())
-        .map(|i| {
-            let n = v.runs.run_len(i);
-            if n >= span { (n - span + 1) as u64 } else { 0 }
-        })
-        .sum()
-}
-
-/// Checks that at least one window of length `span` fits.
-pub(crate) fn check_window(v: &Var<'_>, span: usize) -> Result<()> {
-    if v.longest() == 0 {
-        return Err(InfoError::EmptySeries);
-    }
-    if n_windows(v, span) == 0 {
-        return Err(InfoError::WindowTooLong {
-            window: span,
-            longest: v.longest(),
-        });
-    }
-    Ok(())
-}
-
-pub(crate) const CHUNK: usize = 2048;
-
-#[macro_export]
-#[doc(hidden)]
-macro_rules! with_run {
-    ($runs:expr, $i:expr, |$s:ident| $body:expr) => {
-        match $runs {
-            VarRuns::U8(r) => {
-                let $s = r[$i];
-                $body
-            }
-            VarRuns::U16(r) => {
-                let $s = r[$i];
-                $body
-            }
-            VarRuns::U32(r) => {
-                let $s = r[$i];
-                $body
-            }
-            VarRuns::U64(r) => {
-                let $s = r[$i];
-                $body
-            }
-            VarRuns::Usize(r) => {
-                let $s = r[$i];
-                $body
-            }
-        }
-    };
-}
-
-#[inline]
-#[allow(clippy::unnecessary_cast)]
-fn fill_u64(codes: &mut [u64], vr: &VarRuns<'_>, run: usize, a: usize, b: u64) {
-    let m = codes.len();
-    with_run!(vr, run, |s| {
-        for (c, &x) in codes.iter_mut().zip(&s[a..a + m]) {
-            *c = c.wrapping_mul(b).wrapping_add(x as u64);
-        }
-    })
-}
-
-/// Byte histogram with four interleaved tables.
-fn byte_hist(s: &[u8], out: &mut [u64; 256]) {
-    for big in s.chunks(1 << 30) {
-        let mut t = [[0u32; 256]; 4];
-        let mut it = big.chunks_exact(4);
-        for c in &mut it {
-            t[0][c[0] as usize] += 1;
-            t[1][c[1] as usize] += 1;
-            t[2][c[2] as usize] += 1;
-            t[3][c[3] as usize] += 1;
-        }
-        for &c in it.remainder() {
-            t[0][c as usize] += 1;
-        }
-        for (i, o) in out.iter_mut().enumerate() {
-            *o += (t[0][i] + t[1][i] + t[2][i] + t[3][i]) as u64;
-        }
-    }
-}
+// Counting windows into joint histograms.
 
 /// Counts the windows described by `comps` (all windows of length `span` inside each run) into
 /// a joint histogram with one variable per component.
@@ -536,7 +343,6 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
     check_aligned(vars)?;
     let radices = comp_radices(vars, comps)?;
     let space = product(&radices)?;
-    let n_runs = vars[0].runs.n_runs();
     let mut out = JointCounts::zeros(radices)?;
 
     // Fast path: a plain histogram of one byte series.
@@ -551,14 +357,7 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
         && let VarRuns::U8(rs) = &vars[*var].runs
     {
         let mut h = [0u64; 256];
-        let b = vars[*var].base as usize;
-        for r in rs {
-            if b <= crate::kernel::SMALL_ALPHABET {
-                crate::kernel::count_small_bytes(r, b, &mut h);
-            } else {
-                byte_hist(r, &mut h);
-            }
-        }
+        count_bytes(rs, vars[*var].base as usize, &mut h);
         if let Table::Dense(d) = &mut out.table {
             for (o, &c) in d.iter_mut().zip(h.iter()) {
                 *o = c;
@@ -569,57 +368,16 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
     }
 
     if space <= DENSE_LIMIT {
-        let counts = crate::kernel::count_dense(vars, comps, span, space as usize);
+        let counts = count_dense(vars, comps, span, space as usize);
         out.total = counts.iter().sum();
         out.table = Table::Dense(counts);
     } else {
         let mut codes = vec![0u64; CHUNK];
-        for run in 0..n_runs {
-            let n = vars[0].runs.run_len(run);
-            if n < span {
-                continue;
+        for ch in chunks(&vars[0], span, CHUNK) {
+            chunk_codes(vars, comps, ch, &mut codes);
+            for &c in &codes[..ch.len] {
+                out.add_unchecked(c, 1);
             }
-            let nw = n - span + 1;
-            let mut start = 0;
-            while start < nw {
-                let m = CHUNK.min(nw - start);
-                let cs = &mut codes[..m];
-                cs.fill(0);
-                for c in comps {
-                    let v = &vars[c.var];
-                    for d in 0..c.len {
-                        fill_u64(cs, &v.runs, run, start + c.offset + d, v.base);
-                    }
-                }
-                for &c in cs.iter() {
-                    out.add_unchecked(c, 1);
-                }
-                start += m;
-            }
-        }
-    }
-    Ok(out)
-}
-
-/// The per-window codes of each component (for local values and permutation tests), in window
-/// order, runs one after another.
-pub(crate) fn window_codes(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<Vec<Vec<u64>>> {
-    check_aligned(vars)?;
-    comp_radices(vars, comps)?;
-    let mut out = vec![Vec::new(); comps.len()];
-    for run in 0..vars[0].runs.n_runs() {
-        let n = vars[0].runs.run_len(run);
-        if n < span {
-            continue;
-        }
-        let nw = n - span + 1;
-        for (ci, c) in comps.iter().enumerate() {
-            let v = &vars[c.var];
-            let mut codes = vec![0u64; nw];
-            for d in 0..c.len {
-                fill_u64(&mut codes, &v.runs, run, c.offset + d, v.base);
-            }
-            out[ci].extend_from_slice(&codes);
         }
     }
     Ok(out)

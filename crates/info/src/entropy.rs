@@ -9,7 +9,8 @@
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::counts::plugin_from_iter;
+use std::sync::OnceLock;
+
 use crate::error::{InfoError, Result};
 use crate::special::{digamma, ln_gamma_diff, nsb_prior};
 
@@ -55,6 +56,15 @@ impl Estimator {
     ];
 
     /// Estimates the entropy (bits) of `counts` with this estimator.
+    ///
+    /// ```
+    /// use entrobot_info::Estimator;
+    /// let counts = [6, 3, 1];
+    /// let plugin = Estimator::PlugIn.estimate(&counts);
+    /// // Miller–Madow adds (K_obs − 1) / (2 n ln 2) bits.
+    /// let mm = Estimator::MillerMadow.estimate(&counts);
+    /// assert!((mm - plugin - 2.0 / (20.0 * std::f64::consts::LN_2)).abs() < 1e-15);
+    /// ```
     pub fn estimate(self, counts: &[u64]) -> f64 {
         let nz: Vec<u64> = counts.iter().copied().filter(|&c| c > 0).collect();
         estimate_nonzero(self, &nz, counts.len() as u64)
@@ -83,10 +93,101 @@ fn n_and_kobs(counts: &[u64]) -> (u64, usize) {
     )
 }
 
+/// `h`, or exactly `0.0` if it is not positive (clamps the small negative values some
+/// estimators give on nearly constant samples, and `−0.0`).
+#[inline]
+pub(crate) fn non_negative(h: f64) -> f64 {
+    if h <= 0.0 { 0.0 } else { h }
+}
+
+/// The skeleton every estimator but NSB and shrinkage shares: exactly `0.0` for an empty
+/// histogram or a single occupied bin, otherwise `estimate(n, K_obs)` clamped at `0`.
+fn occupied(counts: &[u64], estimate: impl FnOnce(u64, usize) -> f64) -> f64 {
+    let (n, k) = n_and_kobs(counts);
+    if n == 0 || k <= 1 {
+        return 0.0;
+    }
+    non_negative(estimate(n, k))
+}
+
+/// The digamma-corrected estimators' form `[lead(n) − (1/n) Σ_{c>0} c · g(c, (−1)^c)] / ln 2`
+/// (Grassberger 1988 and 2003), through [`occupied`].
+fn digamma_form(counts: &[u64], lead: impl FnOnce(f64) -> f64, g: impl Fn(f64, f64) -> f64) -> f64 {
+    occupied(counts, |n, _| {
+        let nf = n as f64;
+        let s: f64 = counts
+            .iter()
+            .filter(|&&c| c > 0)
+            .map(|&c| {
+                let cf = c as f64;
+                let sign = if c % 2 == 0 { 1.0 } else { -1.0 };
+                cf * g(cf, sign)
+            })
+            .sum();
+        (lead(nf) - s / nf) / LN2
+    })
+}
+
+const XLOGX_TABLE: usize = 4096;
+
+fn xlogx_table() -> &'static [f64] {
+    static T: OnceLock<Vec<f64>> = OnceLock::new();
+    T.get_or_init(|| {
+        (0..XLOGX_TABLE)
+            .map(|c| {
+                if c < 2 {
+                    0.0
+                } else {
+                    let c = c as f64;
+                    c * c.log2()
+                }
+            })
+            .collect()
+    })
+}
+
+/// `c · log2 c` (0 for c ≤ 1), from a table for small counts.
+#[inline]
+fn xlog2x(c: u64, table: &[f64]) -> f64 {
+    if (c as usize) < table.len() {
+        table[c as usize]
+    } else {
+        let c = c as f64;
+        c * c.log2()
+    }
+}
+
+/// Plug-in entropy in bits of counts summing to `total`: `log2 n − (1/n) Σ c log2 c`.
+/// Exactly `0.0` when at most one count is non-zero.
+pub(crate) fn plugin_from_iter<I: Iterator<Item = u64>>(counts: I, total: u64) -> f64 {
+    if total == 0 {
+        return 0.0;
+    }
+    let t = xlogx_table();
+    let mut s = 0.0;
+    let mut bins = 0usize;
+    for c in counts {
+        if c > 0 {
+            bins += 1;
+            s += xlog2x(c, t);
+        }
+    }
+    if bins <= 1 {
+        return 0.0;
+    }
+    let nf = total as f64;
+    non_negative(nf.log2() - s / nf)
+}
+
 /// Plug-in (maximum-likelihood) Shannon entropy, in bits, of the empirical distribution given by
 /// `counts` (zero counts are ignored): `H = −Σ p log2 p` with `p = c / n`.
 ///
 /// Returns exactly `0.0` for an empty histogram or a single occupied bin.
+///
+/// ```
+/// assert_eq!(entrobot_info::plugin_entropy(&[5, 5, 0]), 1.0);
+/// assert_eq!(entrobot_info::plugin_entropy(&[0, 7]), 0.0);
+/// ```
 pub fn plugin_entropy(counts: &[u64]) -> f64 {
     let n: u64 = counts.iter().sum();
     plugin_from_iter(counts.iter().copied(), n)
@@ -96,12 +197,12 @@ pub fn plugin_entropy(counts: &[u64]) -> f64 {
 /// [`plugin_entropy`]` / log2(base)`.
 ///
 /// # Errors
-/// [`InfoError::InvalidParameter`] unless `base > 1` and finite.
+/// [`InfoError::InvalidNumber`] unless `base > 1` and finite.
 pub fn plugin_entropy_base(counts: &[u64], base: f64) -> Result<f64> {
     if !(base > 1.0 && base.is_finite()) {
-        return Err(InfoError::InvalidParameter {
+        return Err(InfoError::InvalidNumber {
             name: "base",
-            value: base as u64,
+            value: base,
             reason: "log base must be finite and > 1",
         });
     }
@@ -112,11 +213,9 @@ pub fn plugin_entropy_base(counts: &[u64], base: f64) -> Result<f64> {
 /// of **observed** (non-zero) bins — the convention of the vectors README and of infomeasure
 /// (`formula_miller_madow_K_observed`), not the alphabet size.
 pub fn miller_madow_entropy(counts: &[u64]) -> f64 {
-    let (n, k) = n_and_kobs(counts);
-    if n == 0 || k <= 1 {
-        return 0.0;
-    }
-    plugin_entropy(counts) + (k as f64 - 1.0) / (2.0 * n as f64 * LN2)
+    occupied(counts, |n, k| {
+        plugin_entropy(counts) + (k as f64 - 1.0) / (2.0 * n as f64 * LN2)
+    })
 }
 
 /// Jackknife (leave-one-out) entropy, in bits (Zahl 1977): `n·H − (n − 1)/n · Σ_j H_(−j)` where
@@ -124,54 +223,49 @@ pub fn miller_madow_entropy(counts: &[u64]) -> f64 {
 /// observation of bin `i` gives the same histogram, weighted by `c_i`). Returns the plug-in value
 /// for `n ≤ 1`.
 pub fn jackknife_entropy(counts: &[u64]) -> f64 {
-    let (n, k) = n_and_kobs(counts);
-    if n <= 1 || k <= 1 {
-        return 0.0;
-    }
-    let nf = n as f64;
-    // Σ c log2 c of the full histogram, then adjust one bin at a time.
-    let xl = |c: u64| {
-        if c < 2 {
-            0.0
-        } else {
-            c as f64 * (c as f64).log2()
+    // n ≤ 1 implies a single occupied bin, which `occupied` answers with 0.
+    occupied(counts, |n, _| {
+        let nf = n as f64;
+        // Σ c log2 c of the full histogram, then adjust one bin at a time.
+        let xl = |c: u64| {
+            if c < 2 {
+                0.0
+            } else {
+                c as f64 * (c as f64).log2()
+            }
+        };
+        let s: f64 = counts.iter().map(|&c| xl(c)).sum();
+        let m = nf - 1.0;
+        let mut loo = 0.0;
+        for &c in counts.iter().filter(|&&c| c > 0) {
+            let s_minus = s - xl(c) + xl(c - 1);
+            let h = m.log2() - s_minus / m;
+            loo += c as f64 * h;
         }
-    };
-    let s: f64 = counts.iter().map(|&c| xl(c)).sum();
-    let m = nf - 1.0;
-    let mut loo = 0.0;
-    for &c in counts.iter().filter(|&&c| c > 0) {
-        let s_minus = s - xl(c) + xl(c - 1);
-        let h = m.log2() - s_minus / m;
-        loo += c as f64 * h;
-    }
-    let h = nf * plugin_entropy(counts) - (nf - 1.0) / nf * loo;
-    if h <= 0.0 { 0.0 } else { h }
+        nf * plugin_entropy(counts) - (nf - 1.0) / nf * loo
+    })
 }
 
 /// Chao–Shen coverage-adjusted entropy, in bits (Chao & Shen 2003), as infomeasure computes it:
 /// coverage `C = 1 − f1/n` (`f1` = number of singletons; if every observation is a singleton,
 /// `f1 = n − 1`), `p̃ = C c / n`, and `H = −Σ p̃ log2 p̃ / (1 − (1 − p̃)^n)` (Horvitz–Thompson).
 pub fn chao_shen_entropy(counts: &[u64]) -> f64 {
-    let (n, k) = n_and_kobs(counts);
-    if n == 0 || k <= 1 {
-        return 0.0;
-    }
-    let nf = n as f64;
-    let mut f1 = counts.iter().filter(|&&c| c == 1).count() as f64;
-    if f1 == nf {
-        f1 = nf - 1.0;
-    }
-    let cov = 1.0 - f1 / nf;
-    let h: f64 = counts
-        .iter()
-        .filter(|&&c| c > 0)
-        .map(|&c| {
-            let pa = cov * c as f64 / nf;
-            -pa * pa.log2() / (1.0 - (1.0 - pa).powf(nf))
-        })
-        .sum();
-    if h <= 0.0 { 0.0 } else { h }
+    occupied(counts, |n, _| {
+        let nf = n as f64;
+        let mut f1 = counts.iter().filter(|&&c| c == 1).count() as f64;
+        if f1 == nf {
+            f1 = nf - 1.0;
+        }
+        let cov = 1.0 - f1 / nf;
+        counts
+            .iter()
+            .filter(|&&c| c > 0)
+            .map(|&c| {
+                let pa = cov * c as f64 / nf;
+                -pa * pa.log2() / (1.0 - (1.0 - pa).powf(nf))
+            })
+            .sum()
+    })
 }
 
 /// Grassberger (2003) entropy, in bits: `H = [ψ(n) − (1/n) Σ c_i G(c_i)] / ln 2` with
@@ -179,71 +273,40 @@ pub fn chao_shen_entropy(counts: &[u64]) -> f64 {
 /// fall below zero for nearly deterministic samples; it is clamped at `0`, and a single occupied
 /// bin gives exactly `0` (dit reports −0.13 bits for six equal symbols).
 pub fn grassberger_entropy(counts: &[u64]) -> f64 {
-    let (n, k) = n_and_kobs(counts);
-    if n == 0 || k <= 1 {
-        return 0.0;
-    }
-    let nf = n as f64;
-    let s: f64 = counts
-        .iter()
-        .filter(|&&c| c > 0)
-        .map(|&c| {
-            let cf = c as f64;
-            let sign = if c % 2 == 0 { 1.0 } else { -1.0 };
-            cf * (digamma(cf) + 0.5 * sign * (digamma((cf + 1.0) / 2.0) - digamma(cf / 2.0)))
-        })
-        .sum();
-    let h = (digamma(nf) - s / nf) / LN2;
-    if h <= 0.0 { 0.0 } else { h }
+    digamma_form(counts, digamma, |c, sign| {
+        digamma(c) + 0.5 * sign * (digamma((c + 1.0) / 2.0) - digamma(c / 2.0))
+    })
 }
 
 /// Grassberger (1988) entropy, in bits, as infomeasure's `grassberger` computes it:
 /// `H = [ln n − (1/n) Σ c_i (ψ(c_i) + (−1)^{c_i} / (c_i + 1))] / ln 2`. Clamped at `0`; a single
 /// occupied bin gives exactly `0` (infomeasure reports −0.083 bits for six equal symbols).
 pub fn grassberger1988_entropy(counts: &[u64]) -> f64 {
-    let (n, k) = n_and_kobs(counts);
-    if n == 0 || k <= 1 {
-        return 0.0;
-    }
-    let nf = n as f64;
-    let s: f64 = counts
-        .iter()
-        .filter(|&&c| c > 0)
-        .map(|&c| {
-            let cf = c as f64;
-            let sign = if c % 2 == 0 { 1.0 } else { -1.0 };
-            cf * (digamma(cf) + sign / (cf + 1.0))
-        })
-        .sum();
-    let h = (nf.ln() - s / nf) / LN2;
-    if h <= 0.0 { 0.0 } else { h }
+    digamma_form(counts, f64::ln, |c, sign| digamma(c) + sign / (c + 1.0))
 }
 
 /// Zhang (2012) entropy, in bits: `H = Σ_{v=1}^{n−1} (1/v) Σ_i p_i Π_{j=1}^{v} (1 − (c_i − 1)/(n − j))`
 /// (infomeasure's `zhang`, dit's `entropy_1`). Cost `O(n · K_obs)`.
 pub fn zhang_entropy(counts: &[u64]) -> f64 {
-    let (n, k) = n_and_kobs(counts);
-    if n == 0 || k <= 1 {
-        return 0.0;
-    }
-    let nf = n as f64;
-    let mut h = 0.0;
-    for &c in counts.iter().filter(|&&c| c > 0) {
-        let p = c as f64 / nf;
-        let mut prod = 1.0;
-        let mut inner = 0.0;
-        // The product vanishes once v > n − c.
-        for v in 1..=(n - c) {
-            prod *= 1.0 - (c as f64 - 1.0) / (nf - v as f64);
-            if prod == 0.0 {
-                break;
+    occupied(counts, |n, _| {
+        let nf = n as f64;
+        let mut h = 0.0;
+        for &c in counts.iter().filter(|&&c| c > 0) {
+            let p = c as f64 / nf;
+            let mut prod = 1.0;
+            let mut inner = 0.0;
+            // The product vanishes once v > n − c.
+            for v in 1..=(n - c) {
+                prod *= 1.0 - (c as f64 - 1.0) / (nf - v as f64);
+                if prod == 0.0 {
+                    break;
+                }
+                inner += prod / v as f64;
             }
-            inner += prod / v as f64;
+            h += p * inner;
         }
-        h += p * inner;
-    }
-    let h = h / LN2;
-    if h <= 0.0 { 0.0 } else { h }
+        h / LN2
+    })
 }
 
 /// James–Stein shrinkage entropy (Hausser & Strimmer 2009), in bits, with `K = counts.len()`
@@ -280,7 +343,7 @@ fn shrinkage_core(nz: &[u64], k: f64) -> f64 {
         .map(|&c| term(lambda * target + (1.0 - lambda) * c as f64 / nf))
         .sum();
     h += unseen * term(lambda * target);
-    if h <= 0.0 { 0.0 } else { h }
+    non_negative(h)
 }
 
 /// NSB entropy (Nemenman, Shafee & Bialek 2002), in bits: the posterior mean of the entropy
@@ -399,8 +462,7 @@ fn nsb_core(nz: &[u64], k: f64) -> f64 {
             w += wi;
         }
     }
-    let h = w / z / LN2;
-    if h <= 0.0 { 0.0 } else { h }
+    non_negative(w / z / LN2)
 }
 
 /// 10-point Gauss–Legendre nodes and weights on [−1, 1].
@@ -479,7 +541,14 @@ pub struct ConfidenceInterval {
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`] if `counts` sums to zero; [`InfoError::InvalidParameter`] if
-/// `replicates < 2` or `level` is not in `(0, 1)`.
+/// `replicates < 2`; [`InfoError::InvalidNumber`] if `level` is not in `(0, 1)`.
+///
+/// ```
+/// use entrobot_info::{Estimator, bootstrap_ci};
+/// let ci = bootstrap_ci(&[30, 20, 10, 5], Estimator::PlugIn, 200, 0.9, 7)?;
+/// assert!(ci.lower <= ci.estimate && ci.estimate <= ci.upper);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn bootstrap_ci(
     counts: &[u64],
     estimator: Estimator,
@@ -499,9 +568,9 @@ pub fn bootstrap_ci(
         });
     }
     if !(level > 0.0 && level < 1.0) {
-        return Err(InfoError::InvalidParameter {
+        return Err(InfoError::InvalidNumber {
             name: "level",
-            value: level as u64,
+            value: level,
             reason: "confidence level must be in (0, 1)",
         });
     }

@@ -4,7 +4,7 @@
 use thiserror::Error;
 
 /// Everything that can go wrong when computing an information measure.
-#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 #[non_exhaustive]
 pub enum InfoError {
     /// The series (or every run of the ensemble) is empty, or the ensemble has no run.
@@ -30,6 +30,16 @@ pub enum InfoError {
         /// Why it is invalid.
         reason: &'static str,
     },
+    /// A real-valued parameter (log base, confidence level, probability) is out of its range.
+    #[error("invalid parameter {name} = {value}: {reason}")]
+    InvalidNumber {
+        /// Name of the parameter.
+        name: &'static str,
+        /// Value given.
+        value: f64,
+        /// Why it is invalid.
+        reason: &'static str,
+    },
     /// A symbol is not smaller than the alphabet size.
     #[error("symbol {symbol} outside alphabet of size {alphabet}")]
     SymbolOutOfRange {
@@ -50,14 +60,37 @@ pub enum InfoError {
     /// variables' spaces) does not fit in 64-bit codes.
     #[error("state space too large: more than 2^64 joint states")]
     StateSpaceTooLarge,
-    /// A label was not found in a [`crate::SymbolMap`], or a symbol has no label.
-    #[error("unknown label or symbol: {0}")]
-    Unknown(String),
-    /// Two accumulators or histograms with different shapes (alphabet, block length, radices)
-    /// cannot be combined.
-    #[error("incompatible shapes: {0}")]
-    Incompatible(&'static str),
+    /// A symbol has no label in a [`crate::SymbolMap`].
+    #[error("symbol {symbol} has no label (the map has {labels} labels)")]
+    UnknownSymbol {
+        /// The symbol asked for.
+        symbol: u64,
+        /// Number of labels in the map (the symbols with a label are `0..labels`).
+        labels: usize,
+    },
+    /// Two histograms with different radices, or two accumulators with different
+    /// `[alphabet, block length]`, cannot be combined.
+    #[error("incompatible shapes: {left:?} vs {right:?}")]
+    IncompatibleShapes {
+        /// Shape of the receiving histogram (its radices) or accumulator.
+        left: Vec<u64>,
+        /// Shape of the other one.
+        right: Vec<u64>,
+    },
 }
 
 /// Result alias of the crate.
 pub type Result<T> = std::result::Result<T, InfoError>;
+
+/// `Ok` if the size parameter `name` is at least 1, else [`InfoError::InvalidParameter`].
+pub(crate) fn positive(name: &'static str, value: u64) -> Result<()> {
+    if value == 0 {
+        Err(InfoError::InvalidParameter {
+            name,
+            value: 0,
+            reason: "must be at least 1",
+        })
+    } else {
+        Ok(())
+    }
+}

@@ -11,10 +11,11 @@ use std::collections::HashMap;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
-use crate::counts::{
-    Comp, DENSE_LIMIT, Var, check_aligned, check_window, comp_radices, window_codes,
+use crate::counts::DENSE_LIMIT;
+use crate::error::{InfoError, Result, positive};
+use crate::kernel::{
+    Comp, Var, check_aligned, check_window, comp_radices, n_windows, window_codes,
 };
-use crate::error::{InfoError, Result};
 use crate::measures::{clean, te_layout};
 use crate::symbol::Runs;
 
@@ -33,7 +34,7 @@ fn triple(vars: &[Var<'_>], a: &[Comp], b: &[Comp], c: &[Comp], span: usize) -> 
     check_window(&vars[0], span)?;
     let group = |cs: &[Comp]| -> Result<(Vec<u64>, u64)> {
         if cs.is_empty() {
-            let n = crate::counts::n_windows(&vars[0], span) as usize;
+            let n = n_windows(&vars[0], span) as usize;
             return Ok((vec![0; n], 1));
         }
         let radices = comp_radices(vars, cs)?;
@@ -210,18 +211,6 @@ pub struct Significance {
     pub permutations: usize,
 }
 
-fn pk(name: &'static str, k: usize) -> Result<()> {
-    if k == 0 {
-        Err(InfoError::InvalidParameter {
-            name,
-            value: 0,
-            reason: "must be at least 1",
-        })
-    } else {
-        Ok(())
-    }
-}
-
 fn mi_triple<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Result<Triple> {
     let v = vec![Var::new(x)?, Var::new(y)?];
     triple(
@@ -242,7 +231,7 @@ fn mi_triple<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Result<Tri
 }
 
 fn ais_triple<R: Runs + ?Sized>(x: &R, k: usize) -> Result<Triple> {
-    pk("k", k)?;
+    positive("k", k as u64)?;
     let v = vec![Var::new(x)?];
     triple(
         &v,
@@ -266,7 +255,7 @@ fn te_triple<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     target: &R2,
     k: usize,
 ) -> Result<Triple> {
-    pk("k", k)?;
+    positive("k", k as u64)?;
     let v = vec![Var::new(source)?, Var::new(target)?];
     let (comps, span) = te_layout(k, 1, 0);
     triple(&v, &comps[0..1], &comps[1..2], &comps[2..3], span)
@@ -277,6 +266,13 @@ fn te_triple<R1: Runs + ?Sized, R2: Runs + ?Sized>(
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`]; [`InfoError::MismatchedLengths`].
+///
+/// ```
+/// let x = [0u8, 1, 0, 1];
+/// // Each step of a copy carries log2 2 = 1 bit.
+/// assert_eq!(entrobot_info::local_mutual_information(&x, &x)?, vec![1.0; 4]);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn local_mutual_information<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     x: &R1,
     y: &R2,
@@ -290,6 +286,12 @@ pub fn local_mutual_information<R1: Runs + ?Sized, R2: Runs + ?Sized>(
 ///
 /// # Errors
 /// As [`crate::active_information`].
+///
+/// ```
+/// let a = entrobot_info::local_active_information(&[0u8, 1, 0, 1, 0], 1)?;
+/// assert_eq!(a, vec![1.0; 4]);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn local_active_information<R: Runs + ?Sized>(x: &R, k: usize) -> Result<Vec<f64>> {
     Ok(ais_triple(x, k)?.local())
 }
@@ -299,6 +301,16 @@ pub fn local_active_information<R: Runs + ?Sized>(x: &R, k: usize) -> Result<Vec
 ///
 /// # Errors
 /// As [`crate::transfer_entropy`].
+///
+/// ```
+/// use entrobot_info as info;
+/// let source = [0u8, 1, 1, 0, 1, 0, 0, 1];
+/// let target = [0u8, 0, 1, 1, 0, 1, 0, 0];
+/// let local = info::local_transfer_entropy(&source, &target, 1)?;
+/// let mean = local.iter().sum::<f64>() / local.len() as f64;
+/// assert!((mean - info::transfer_entropy(&source, &target, 1)?).abs() < 1e-12);
+/// # Ok::<(), info::InfoError>(())
+/// ```
 pub fn local_transfer_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     source: &R1,
     target: &R2,
@@ -340,6 +352,15 @@ pub fn active_information_significance<R: Runs + ?Sized>(
 ///
 /// # Errors
 /// As [`crate::transfer_entropy`]; [`InfoError::InvalidParameter`] if `permutations == 0`.
+///
+/// ```
+/// let source: Vec<u8> = (0..400u32).map(|t| ((t * 7919) % 13 % 2) as u8).collect();
+/// let mut target = vec![0u8];
+/// target.extend_from_slice(&source[..399]);
+/// let s = entrobot_info::transfer_entropy_significance(&source, &target, 1, 99, 7)?;
+/// assert_eq!(s.p_value, 0.01); // no surrogate reaches the observed value
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn transfer_entropy_significance<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     source: &R1,
     target: &R2,

@@ -8,24 +8,11 @@
 //! as `max(2, max + 1)` (PyInform) unless declared with [`crate::Ensemble::with_alphabet`];
 //! plug-in values do not depend on them.
 
-use crate::counts::{
-    Comp, JointCounts, Var, block_counts_upto, check_aligned, check_window, tabulate,
-};
+use crate::counts::{JointCounts, block_counts_upto, tabulate};
 use crate::entropy::Estimator;
-use crate::error::{InfoError, Result};
+use crate::error::{Result, positive};
+use crate::kernel::{Comp, Var, check_aligned, check_window};
 use crate::symbol::Runs;
-
-fn positive(name: &'static str, v: usize) -> Result<()> {
-    if v == 0 {
-        Err(InfoError::InvalidParameter {
-            name,
-            value: 0,
-            reason: "must be at least 1",
-        })
-    } else {
-        Ok(())
-    }
-}
 
 pub(crate) fn vars1<R: Runs + ?Sized>(x: &R) -> Result<Vec<Var<'_>>> {
     Ok(vec![Var::new(x)?])
@@ -64,6 +51,12 @@ pub(crate) fn clean(h: f64) -> f64 {
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`] if there is no symbol.
+///
+/// ```
+/// assert_eq!(entrobot_info::measures::entropy(&[0u8, 1, 2, 3])?, 2.0);
+/// assert_eq!(entrobot_info::measures::entropy(&[5u8; 9])?, 0.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn entropy<R: Runs + ?Sized>(x: &R) -> Result<f64> {
     let v = vars1(x)?;
     Ok(windows(
@@ -128,7 +121,7 @@ pub fn histogram<R: Runs + ?Sized>(x: &R) -> Result<Vec<u64>> {
 /// [`InfoError::InvalidParameter`] if `l == 0`; [`InfoError::EmptySeries`];
 /// [`InfoError::WindowTooLong`] if no run has `l` symbols.
 pub fn block_counts<R: Runs + ?Sized>(x: &R, l: usize) -> Result<JointCounts> {
-    positive("l", l)?;
+    positive("l", l as u64)?;
     let v = vars1(x)?;
     windows(
         &v,
@@ -146,6 +139,13 @@ pub fn block_counts<R: Runs + ?Sized>(x: &R, l: usize) -> Result<JointCounts> {
 ///
 /// # Errors
 /// As [`block_counts`].
+///
+/// ```
+/// // Windows 00, 01, 11: three equally likely blocks.
+/// let h2 = entrobot_info::block_entropy(&[0u8, 0, 1, 1], 2)?;
+/// assert_eq!(h2, 3f64.log2());
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn block_entropy<R: Runs + ?Sized>(x: &R, l: usize) -> Result<f64> {
     Ok(block_counts(x, l)?.entropy())
 }
@@ -157,8 +157,14 @@ pub fn block_entropy<R: Runs + ?Sized>(x: &R, l: usize) -> Result<f64> {
 /// # Errors
 /// [`InfoError::InvalidParameter`] if `max_len == 0`; [`InfoError::EmptySeries`];
 /// [`InfoError::WindowTooLong`] if no run has `max_len` symbols.
+///
+/// ```
+/// let h = entrobot_info::block_entropies(&[0u8, 0, 1, 1], 2)?;
+/// assert_eq!(h, vec![1.0, 3f64.log2()]);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn block_entropies<R: Runs + ?Sized>(x: &R, max_len: usize) -> Result<Vec<f64>> {
-    positive("max_len", max_len)?;
+    positive("max_len", max_len as u64)?;
     let v = Var::new(x)?;
     check_window(&v, max_len)?;
     Ok(block_counts_upto(&v, max_len)?
@@ -180,7 +186,7 @@ pub fn block_entropy_rate<R: Runs + ?Sized>(x: &R, l: usize) -> Result<f64> {
 /// Histogram of the `n − k` windows of length `k + 1` as two variables: past `x^(k)_{t−1}`
 /// (radix `b^k`) and next `x_t` (radix `b`).
 fn past_next<R: Runs + ?Sized>(x: &R, k: usize) -> Result<JointCounts> {
-    positive("k", k)?;
+    positive("k", k as u64)?;
     let v = vars1(x)?;
     windows(
         &v,
@@ -207,6 +213,12 @@ fn past_next<R: Runs + ?Sized>(x: &R, k: usize) -> Result<JointCounts> {
 /// # Errors
 /// [`InfoError::InvalidParameter`] if `k == 0`; [`InfoError::EmptySeries`];
 /// [`InfoError::WindowTooLong`] if no run has `k + 1` symbols.
+///
+/// ```
+/// // A period-2 series is fully predictable from one past symbol.
+/// assert_eq!(entrobot_info::entropy_rate(&[0u8, 1, 0, 1, 0, 1], 1)?, 0.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn entropy_rate<R: Runs + ?Sized>(x: &R, k: usize) -> Result<f64> {
     let j = past_next(x, k)?;
     Ok(clean(j.entropy() - j.marginal(&[0])?.entropy()))
@@ -218,6 +230,14 @@ pub fn entropy_rate<R: Runs + ?Sized>(x: &R, k: usize) -> Result<f64> {
 ///
 /// # Errors
 /// As [`entropy_rate`].
+///
+/// ```
+/// use entrobot_info as info;
+/// // 0101 0101: the past symbol determines the next, so AIS = H(next) over the 7 windows.
+/// let a = info::active_information(&[0u8, 1, 0, 1, 0, 1, 0, 1], 1)?;
+/// assert!((a - info::plugin_entropy(&[3, 4])).abs() < 1e-12);
+/// # Ok::<(), info::InfoError>(())
+/// ```
 pub fn active_information<R: Runs + ?Sized>(x: &R, k: usize) -> Result<f64> {
     mi2(&past_next(x, k)?)
 }
@@ -229,8 +249,16 @@ pub fn active_information<R: Runs + ?Sized>(x: &R, k: usize) -> Result<f64> {
 /// # Errors
 /// [`InfoError::InvalidParameter`] if `k == 0`; [`InfoError::EmptySeries`];
 /// [`InfoError::WindowTooLong`] if no run has `2k` symbols.
+///
+/// ```
+/// // Runs pool: two runs of a period-2 process carry one bit of past–future information.
+/// let runs: Vec<&[u8]> = vec![&[0, 1, 0, 1, 0], &[1, 0, 1, 0, 1]];
+/// let e = entrobot_info::excess_entropy(&runs, 1)?;
+/// assert!((e - 1.0).abs() < 1e-12);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn excess_entropy<R: Runs + ?Sized>(x: &R, k: usize) -> Result<f64> {
-    positive("k", k)?;
+    positive("k", k as u64)?;
     let v = vars1(x)?;
     let j = windows(
         &v,
@@ -285,6 +313,11 @@ fn pair<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Result<JointCou
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`]; [`InfoError::MismatchedLengths`].
+///
+/// ```
+/// assert_eq!(entrobot_info::joint_entropy(&[0u8, 0, 1, 1], &[0u8, 1, 0, 1])?, 2.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn joint_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Result<f64> {
     Ok(pair(x, y)?.entropy())
 }
@@ -294,6 +327,15 @@ pub fn joint_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Re
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`]; [`InfoError::MismatchedLengths`].
+///
+/// ```
+/// let x = [0u8, 1, 2, 3];
+/// let parity = [0u8, 1, 0, 1];
+/// // Knowing the parity leaves one bit of x; x determines its parity.
+/// assert_eq!(entrobot_info::conditional_entropy(&x, &parity)?, 1.0);
+/// assert_eq!(entrobot_info::conditional_entropy(&parity, &x)?, 0.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn conditional_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     x: &R1,
     given: &R2,
@@ -306,6 +348,13 @@ pub fn conditional_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`]; [`InfoError::MismatchedLengths`].
+///
+/// ```
+/// let x = [0u8, 1, 2, 3];
+/// assert_eq!(entrobot_info::mutual_information(&x, &[0u8, 1, 0, 1])?, 1.0);
+/// assert_eq!(entrobot_info::mutual_information(&x, &[0u8, 0, 0, 0])?, 0.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn mutual_information<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Result<f64> {
     mi2(&pair(x, y)?)
 }
@@ -315,6 +364,13 @@ pub fn mutual_information<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) 
 ///
 /// # Errors
 /// [`InfoError::EmptySeries`]; [`InfoError::MismatchedLengths`].
+///
+/// ```
+/// // y copies x; given z = x, nothing is left to share.
+/// let x = [0u8, 1, 0, 1, 1, 0];
+/// assert_eq!(entrobot_info::conditional_mutual_information(&x, &x, &x)?, 0.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn conditional_mutual_information<R1, R2, R3>(x: &R1, y: &R2, z: &R3) -> Result<f64>
 where
     R1: Runs + ?Sized,
@@ -396,6 +452,17 @@ fn te_value(j: &JointCounts) -> Result<f64> {
 /// # Errors
 /// [`InfoError::InvalidParameter`] if `k == 0`; [`InfoError::EmptySeries`];
 /// [`InfoError::MismatchedLengths`]; [`InfoError::WindowTooLong`] if no run has `k + 1` symbols.
+///
+/// ```
+/// // The target copies the source one step later.
+/// let source = [0u8, 1, 1, 0, 1, 0, 0, 1, 1, 1, 0, 0];
+/// let mut target = vec![0u8];
+/// target.extend_from_slice(&source[..11]);
+/// let te = entrobot_info::transfer_entropy(&source, &target, 1)?;
+/// let back = entrobot_info::transfer_entropy(&target, &source, 1)?;
+/// assert!(te > 0.5 && te > back);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn transfer_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     source: &R1,
     target: &R2,
@@ -416,8 +483,8 @@ pub fn transfer_entropy_with_source_history<R1: Runs + ?Sized, R2: Runs + ?Sized
     k: usize,
     l: usize,
 ) -> Result<f64> {
-    positive("k", k)?;
-    positive("l", l)?;
+    positive("k", k as u64)?;
+    positive("l", l as u64)?;
     let v = vec![Var::new(source)?, Var::new(target)?];
     let (comps, span) = te_layout(k, l, 0);
     te_value(&windows(&v, &comps, span)?)
@@ -429,6 +496,16 @@ pub fn transfer_entropy_with_source_history<R1: Runs + ?Sized, R2: Runs + ?Sized
 ///
 /// # Errors
 /// As [`transfer_entropy`].
+///
+/// ```
+/// let source = [0u8, 1, 1, 0, 1, 0, 0, 1, 1, 1, 0, 0];
+/// let mut target = vec![0u8];
+/// target.extend_from_slice(&source[..11]);
+/// // Conditioning on the source itself explains the transfer away.
+/// let te = entrobot_info::conditional_transfer_entropy(&source, &target, &source, 1)?;
+/// assert_eq!(te, 0.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 pub fn conditional_transfer_entropy<R1, R2, R3>(
     source: &R1,
     target: &R2,
@@ -440,7 +517,7 @@ where
     R2: Runs + ?Sized,
     R3: Runs + ?Sized,
 {
-    positive("k", k)?;
+    positive("k", k as u64)?;
     let v = vec![Var::new(source)?, Var::new(target)?, Var::new(condition)?];
     let (comps, span) = te_layout(k, 1, 1);
     te_value(&windows(&v, &comps, span)?)

@@ -16,11 +16,22 @@
 //! [`BlockAccumulator::end_run`] closes the current run: the next pushed symbol starts a new run.
 
 use crate::counts::{DENSE_LIMIT, JointCounts};
-use crate::error::{InfoError, Result};
+use crate::error::{InfoError, Result, positive};
 use crate::measures::{clean, mi2};
 use crate::symbol::Symbol;
 
 /// Streaming counts of the blocks of length `1..=k` over an alphabet of size `b`.
+///
+/// ```
+/// use entrobot_info::BlockAccumulator;
+/// let series = [0u8, 1, 1, 0, 1, 0, 0, 1, 1];
+/// let mut acc = BlockAccumulator::new(2, 3)?;
+/// for chunk in series.chunks(4) {
+///     acc.extend(chunk)?; // chunks of one run
+/// }
+/// assert_eq!(acc.block_entropies()?, entrobot_info::block_entropies(&series, 3)?);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct BlockAccumulator {
     alphabet: u64,
@@ -46,20 +57,8 @@ impl BlockAccumulator {
     /// [`InfoError::InvalidParameter`] if `alphabet == 0` or `k == 0`;
     /// [`InfoError::StateSpaceTooLarge`] if `alphabet^k` exceeds [`DENSE_LIMIT`].
     pub fn new(alphabet: u64, k: usize) -> Result<Self> {
-        if alphabet == 0 {
-            return Err(InfoError::InvalidParameter {
-                name: "alphabet",
-                value: 0,
-                reason: "must be at least 1",
-            });
-        }
-        if k == 0 {
-            return Err(InfoError::InvalidParameter {
-                name: "k",
-                value: 0,
-                reason: "must be at least 1",
-            });
-        }
+        positive("alphabet", alphabet)?;
+        positive("k", k as u64)?;
         let top = alphabet
             .checked_pow(k as u32)
             .ok_or(InfoError::StateSpaceTooLarge)?;
@@ -181,9 +180,10 @@ impl BlockAccumulator {
 
     fn check_shape(&self, other: &Self) -> Result<()> {
         if self.alphabet != other.alphabet || self.k != other.k {
-            return Err(InfoError::Incompatible(
-                "accumulators with different alphabet or block length",
-            ));
+            return Err(InfoError::IncompatibleShapes {
+                left: vec![self.alphabet, self.k as u64],
+                right: vec![other.alphabet, other.k as u64],
+            });
         }
         Ok(())
     }
@@ -200,7 +200,7 @@ impl BlockAccumulator {
     /// crosses between this accumulator's last run and `other`'s first).
     ///
     /// # Errors
-    /// [`InfoError::Incompatible`] if the alphabets or block lengths differ.
+    /// [`InfoError::IncompatibleShapes`] if the alphabets or block lengths differ.
     pub fn merge_runs(&mut self, other: &Self) -> Result<()> {
         self.check_shape(other)?;
         if other.runs == 0 {
@@ -225,7 +225,7 @@ impl BlockAccumulator {
     /// run was closed with [`Self::end_run`] (or it is empty), this is [`Self::merge_runs`].
     ///
     /// # Errors
-    /// [`InfoError::Incompatible`] if the alphabets or block lengths differ.
+    /// [`InfoError::IncompatibleShapes`] if the alphabets or block lengths differ.
     pub fn append(&mut self, other: &Self) -> Result<()> {
         self.check_shape(other)?;
         if other.runs == 0 {
@@ -348,7 +348,7 @@ impl BlockAccumulator {
     /// # Errors
     /// As [`Self::block_counts`] with `l = h + 1`; `h == 0` is invalid.
     pub fn entropy_rate(&self, h: usize) -> Result<f64> {
-        nonzero_history(h)?;
+        positive("history", h as u64)?;
         let j = self.split_counts(h, 1)?;
         Ok(clean(j.entropy() - j.marginal(&[0])?.entropy()))
     }
@@ -359,7 +359,7 @@ impl BlockAccumulator {
     /// # Errors
     /// As [`Self::entropy_rate`].
     pub fn active_information(&self, h: usize) -> Result<f64> {
-        nonzero_history(h)?;
+        positive("history", h as u64)?;
         mi2(&self.split_counts(h, 1)?)
     }
 
@@ -368,19 +368,7 @@ impl BlockAccumulator {
     /// # Errors
     /// As [`Self::block_counts`] with `l = 2h`; `h == 0` is invalid.
     pub fn excess_entropy(&self, h: usize) -> Result<f64> {
-        nonzero_history(h)?;
+        positive("history", h as u64)?;
         mi2(&self.split_counts(h, h)?)
-    }
-}
-
-fn nonzero_history(h: usize) -> Result<()> {
-    if h == 0 {
-        Err(InfoError::InvalidParameter {
-            name: "history",
-            value: 0,
-            reason: "must be at least 1",
-        })
-    } else {
-        Ok(())
     }
 }

@@ -7,7 +7,7 @@
 use std::collections::HashMap;
 use std::hash::Hash;
 
-use crate::error::{InfoError, Result};
+use crate::error::{InfoError, Result, positive};
 
 mod sealed {
     pub trait Sealed {}
@@ -200,6 +200,16 @@ impl<S: Symbol> Runs for Vec<Vec<S>> {
 /// length `L` is taken at each of the `n_r − L + 1` positions of each run `r` long enough to hold
 /// it. Runs may have different lengths (but two ensembles given to one joint measure must have
 /// the same run lengths).
+///
+/// ```
+/// use entrobot_info::{Ensemble, block_entropy};
+/// let runs: Vec<&[u8]> = vec![&[0, 1], &[1, 0]];
+/// // Windows 01 and 10, none across the runs; the declared alphabet does not change plug-in values.
+/// let e = Ensemble::with_alphabet(runs.clone(), 4)?;
+/// assert_eq!(block_entropy(&e, 2)?, 1.0);
+/// assert_eq!(block_entropy(&runs, 2)?, 1.0);
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct Ensemble<'a, S: Symbol> {
     runs: Vec<&'a [S]>,
@@ -221,13 +231,7 @@ impl<'a, S: Symbol> Ensemble<'a, S> {
     /// [`InfoError::SymbolOutOfRange`] if a symbol is `>= alphabet`;
     /// [`InfoError::InvalidParameter`] if `alphabet == 0`.
     pub fn with_alphabet(runs: Vec<&'a [S]>, alphabet: u64) -> Result<Self> {
-        if alphabet == 0 {
-            return Err(InfoError::InvalidParameter {
-                name: "alphabet",
-                value: 0,
-                reason: "must be at least 1",
-            });
-        }
+        positive("alphabet", alphabet)?;
         for r in &runs {
             if let Some(&s) = r.iter().find(|s| s.to_u64() >= alphabet) {
                 return Err(InfoError::SymbolOutOfRange {
@@ -294,6 +298,14 @@ pub(crate) fn alphabet_of(v: &VarRuns<'_>, declared: Option<u64>) -> Result<u64>
 
 /// A two-way map between arbitrary labels (strings, enums, …) and symbols `0..len`, assigning
 /// symbols in first-seen order.
+///
+/// ```
+/// use entrobot_info::SymbolMap;
+/// let (map, symbols) = SymbolMap::from_labels(&["left", "right", "left"]);
+/// assert_eq!(symbols, vec![0, 1, 0]);
+/// assert_eq!(*map.label(1)?, "right");
+/// # Ok::<(), entrobot_info::InfoError>(())
+/// ```
 #[derive(Debug, Clone, Default)]
 pub struct SymbolMap<L: Eq + Hash + Clone> {
     to_symbol: HashMap<L, u32>,
@@ -348,17 +360,20 @@ impl<L: Eq + Hash + Clone> SymbolMap<L> {
     /// The label of a symbol.
     ///
     /// # Errors
-    /// [`InfoError::Unknown`] if no label has that symbol.
+    /// [`InfoError::UnknownSymbol`] if no label has that symbol.
     pub fn label(&self, symbol: u32) -> Result<&L> {
         self.labels
             .get(symbol as usize)
-            .ok_or_else(|| InfoError::Unknown(format!("symbol {symbol}")))
+            .ok_or(InfoError::UnknownSymbol {
+                symbol: symbol.into(),
+                labels: self.labels.len(),
+            })
     }
 
     /// Decodes a series of symbols back into labels.
     ///
     /// # Errors
-    /// [`InfoError::Unknown`] if a symbol has no label.
+    /// [`InfoError::UnknownSymbol`] if a symbol has no label.
     pub fn decode_all(&self, symbols: &[u32]) -> Result<Vec<L>> {
         symbols.iter().map(|&s| self.label(s).cloned()).collect()
     }

@@ -68,7 +68,10 @@ fn symbol_map_first_seen_order() {
     assert_eq!(map.label(2).unwrap(), "stop");
     assert_eq!(map.symbol(&"right".to_string()), Some(1));
     assert_eq!(map.decode_all(&syms).unwrap(), labels.to_vec());
-    assert!(matches!(map.label(7), Err(InfoError::Unknown(_))));
+    assert!(matches!(
+        map.label(7),
+        Err(InfoError::UnknownSymbol { symbol: 7, .. })
+    ));
     assert_eq!(
         info::entropy_with(&syms, info::Estimator::PlugIn).unwrap(),
         info::block_entropy(&syms, 1).unwrap()

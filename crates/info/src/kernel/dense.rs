@@ -4,7 +4,7 @@
 //! consecutive windows hit the same bin). Compiled twice — baseline and AVX2 — and chosen at run
 //! time.
 
-use crate::counts::{CHUNK, Comp, Var};
+use crate::kernel::window::{CHUNK, Comp, Var, chunks, with_run};
 use crate::symbol::VarRuns;
 
 /// An unsigned code type for the dense kernel.
@@ -49,7 +49,7 @@ impl Code for u32 {
 #[allow(clippy::unnecessary_cast)]
 fn fill<C: Code>(codes: &mut [C], vr: &VarRuns<'_>, run: usize, a: usize, b: C) {
     let m = codes.len();
-    crate::with_run!(vr, run, |s| {
+    with_run!(vr, run, |s| {
         for (c, &x) in codes.iter_mut().zip(&s[a..a + m]) {
             *c = c.mul_add(b, C::from_u64(x as u64));
         }
@@ -96,9 +96,9 @@ impl Hist {
         } else {
             1
         };
-        let tuple = if space.pow(3) <= PACK_LIMIT {
+        let tuple = if space.checked_pow(3).is_some_and(|v| v <= PACK_LIMIT) {
             3
-        } else if space * space <= PACK_LIMIT {
+        } else if space.checked_mul(space).is_some_and(|v| v <= PACK_LIMIT) {
             2
         } else {
             1
@@ -239,7 +239,6 @@ fn spill(narrow: &mut [u16], wide: &mut [u64]) {
 #[inline(always)]
 fn body<C: Code>(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) -> Vec<u64> {
     let mut hist = Hist::new(space);
-    let n_runs = vars[0].runs.n_runs();
     // One long block of one variable: build codes by doubling (log2 L passes instead of L).
     let doubling = match comps {
         [c] if c.len >= 4 && c.offset == 0 && span == c.len => Some(*c),
@@ -276,74 +275,65 @@ fn body<C: Code>(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) ->
     }
     let mut codes = [C::default(); CHUNK];
     let mut bufs: Vec<Vec<C>> = Vec::new();
-    for run in 0..n_runs {
-        let n = vars[0].runs.run_len(run);
-        if n < span {
-            continue;
-        }
-        let nw = n - span + 1;
-        let mut start = 0;
-        while start < nw {
-            let m = CHUNK.min(nw - start);
-            if let Some(c) = doubling {
-                let v = &vars[c.var];
-                let b = v.base;
-                let l = c.len;
-                // Pieces of length 1, 2, 4, … up to the largest power of two ≤ l.
-                let mut p = 1usize;
-                if bufs.is_empty() {
+    for ch in chunks(&vars[0], span, CHUNK) {
+        let (run, start, m) = (ch.run, ch.start, ch.len);
+        if let Some(c) = doubling {
+            let v = &vars[c.var];
+            let b = v.base;
+            let l = c.len;
+            // Pieces of length 1, 2, 4, … up to the largest power of two ≤ l.
+            let mut p = 1usize;
+            if bufs.is_empty() {
+                bufs.push(vec![C::default(); CHUNK + l]);
+            }
+            let first = &mut bufs[0][..m + l - 1];
+            first.fill(C::default());
+            fill(first, &v.runs, run, start, C::from_u64(b));
+            let mut level = 0;
+            while 2 * p <= l {
+                if bufs.len() <= level + 1 {
                     bufs.push(vec![C::default(); CHUNK + l]);
                 }
-                let first = &mut bufs[0][..m + l - 1];
-                first.fill(C::default());
-                fill(first, &v.runs, run, start, C::from_u64(b));
-                let mut level = 0;
-                while 2 * p <= l {
-                    if bufs.len() <= level + 1 {
-                        bufs.push(vec![C::default(); CHUNK + l]);
+                let (lo, hi) = bufs.split_at_mut(level + 1);
+                let len = m + l - 2 * p;
+                combine(
+                    &mut hi[0][..len],
+                    &lo[level][..len + p],
+                    p,
+                    C::from_u64(b.pow(p as u32)),
+                );
+                p *= 2;
+                level += 1;
+            }
+            // Assemble l from the binary pieces, largest first.
+            let cs = &mut codes[..m];
+            cs.copy_from_slice(&bufs[level][..m]);
+            let mut done = p;
+            let mut piece = p / 2;
+            let mut lv = level;
+            while done < l {
+                lv -= 1;
+                if done + piece <= l {
+                    let src = &bufs[lv][done..done + m];
+                    let mult = C::from_u64(b.pow(piece as u32));
+                    for (o, &s) in cs.iter_mut().zip(src) {
+                        *o = o.mul_add(mult, s);
                     }
-                    let (lo, hi) = bufs.split_at_mut(level + 1);
-                    let len = m + l - 2 * p;
-                    combine(
-                        &mut hi[0][..len],
-                        &lo[level][..len + p],
-                        p,
-                        C::from_u64(b.pow(p as u32)),
-                    );
-                    p *= 2;
-                    level += 1;
+                    done += piece;
                 }
-                // Assemble l from the binary pieces, largest first.
-                let cs = &mut codes[..m];
-                cs.copy_from_slice(&bufs[level][..m]);
-                let mut done = p;
-                let mut piece = p / 2;
-                let mut lv = level;
-                while done < l {
-                    lv -= 1;
-                    if done + piece <= l {
-                        let src = &bufs[lv][done..done + m];
-                        let mult = C::from_u64(b.pow(piece as u32));
-                        for (o, &s) in cs.iter_mut().zip(src) {
-                            *o = o.mul_add(mult, s);
-                        }
-                        done += piece;
-                    }
-                    piece /= 2;
-                }
-            } else {
-                let cs = &mut codes[..m];
-                cs.fill(C::default());
-                for c in comps {
-                    let v = &vars[c.var];
-                    for d in 0..c.len {
-                        fill(cs, &v.runs, run, start + c.offset + d, C::from_u64(v.base));
-                    }
+                piece /= 2;
+            }
+        } else {
+            let cs = &mut codes[..m];
+            cs.fill(C::default());
+            for c in comps {
+                let v = &vars[c.var];
+                for d in 0..c.len {
+                    fill(cs, &v.runs, run, start + c.offset + d, C::from_u64(v.base));
                 }
             }
-            hist.add(&codes[..m]);
-            start += m;
         }
+        hist.add(&codes[..m]);
     }
     hist.finish()
 }
@@ -455,8 +445,40 @@ pub(crate) fn count_dense(vars: &[Var<'_>], comps: &[Comp], span: usize, space: 
     dispatch(vars, comps, span, space)
 }
 
+/// Byte histogram with four interleaved tables.
+fn byte_hist(s: &[u8], out: &mut [u64; 256]) {
+    for big in s.chunks(1 << 30) {
+        let mut t = [[0u32; 256]; 4];
+        let mut it = big.chunks_exact(4);
+        for c in &mut it {
+            t[0][c[0] as usize] += 1;
+            t[1][c[1] as usize] += 1;
+            t[2][c[2] as usize] += 1;
+            t[3][c[3] as usize] += 1;
+        }
+        for &c in it.remainder() {
+            t[0][c as usize] += 1;
+        }
+        for (i, o) in out.iter_mut().enumerate() {
+            *o += (t[0][i] + t[1][i] + t[2][i] + t[3][i]) as u64;
+        }
+    }
+}
+
+/// Adds the histogram of the byte runs `runs` (alphabet `b`) to `out`: vector compares for
+/// small alphabets, interleaved tables otherwise.
+pub(crate) fn count_bytes(runs: &[&[u8]], b: usize, out: &mut [u64; 256]) {
+    for r in runs {
+        if b <= SMALL_ALPHABET {
+            count_small_bytes(r, b, out);
+        } else {
+            byte_hist(r, out);
+        }
+    }
+}
+
 /// Largest alphabet counted by [`count_small_bytes`].
-pub(crate) const SMALL_ALPHABET: usize = 16;
+const SMALL_ALPHABET: usize = 16;
 
 /// Histogram of a byte series whose symbols are all `< b ≤ 16`, by vector compares: for each
 /// symbol, 64 byte-lanes count its matches (at most 255 per lane before they are summed).
@@ -489,7 +511,7 @@ fn small_bytes_avx2(s: &[u8], b: usize, out: &mut [u64; 256]) {
 }
 
 /// Adds the histogram of `s` (every symbol `< b`, `b ≤ 16`) to `out`.
-pub(crate) fn count_small_bytes(s: &[u8], b: usize, out: &mut [u64; 256]) {
+fn count_small_bytes(s: &[u8], b: usize, out: &mut [u64; 256]) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the running CPU supports AVX2, checked just above.
