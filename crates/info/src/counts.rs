@@ -6,10 +6,11 @@
 //! symbols of a series with alphabet `b` use the code `Σ x[t+j] · b^(L−1−j)` (earliest symbol
 //! most significant), so a block's prefix is `code / b^m` and its suffix `code % b^m`.
 //!
-//! Tables with at most [`DENSE_LIMIT`] joint states are dense arrays; larger ones are hash maps
-//! holding only the observed states.
+//! Tables with at most [`DENSE_LIMIT`] joint states are dense arrays; larger ones are ordered
+//! maps holding only the observed states. Either way entropies sum their terms in code order, so
+//! a value does not depend on the representation or on the run (no hash order).
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 
 use crate::entropy::{Estimator, estimate_nonzero, plugin_from_iter};
 use crate::error::{InfoError, Result};
@@ -24,7 +25,8 @@ pub const DENSE_LIMIT: u64 = 1 << 22;
 #[derive(Debug, Clone, PartialEq)]
 enum Table {
     Dense(Vec<u64>),
-    Sparse(HashMap<u64, u64>),
+    /// Observed states only, in code order, so that sums over them run in the dense order.
+    Sparse(BTreeMap<u64, u64>),
 }
 
 /// Counts of the joint states of one or several discrete variables.
@@ -88,7 +90,7 @@ impl JointCounts {
         let table = if space <= DENSE_LIMIT {
             Table::Dense(vec![0; space as usize])
         } else {
-            Table::Sparse(HashMap::new())
+            Table::Sparse(BTreeMap::new())
         };
         Ok(JointCounts {
             radices,
@@ -209,15 +211,11 @@ impl JointCounts {
                 .filter(|(_, c)| **c > 0)
                 .map(|(i, &c)| (i as u64, c))
                 .collect(),
-            Table::Sparse(m) => {
-                let mut v: Vec<(u64, u64)> = m
-                    .iter()
-                    .filter(|(_, c)| **c > 0)
-                    .map(|(&k, &c)| (k, c))
-                    .collect();
-                v.sort_unstable();
-                v
-            }
+            Table::Sparse(m) => m
+                .iter()
+                .filter(|(_, c)| **c > 0)
+                .map(|(&k, &c)| (k, c))
+                .collect(),
         }
     }
 

@@ -101,7 +101,12 @@ impl Counter {
         };
         match self {
             Counter::Dense(v) => v.iter().map(|&c| f(c)).sum(),
-            Counter::Sparse(m) => m.values().map(|&c| f(c)).sum(),
+            Counter::Sparse(m) => {
+                // In code order (as the dense table), not in hash order: reproducible sums.
+                let mut v: Vec<(u64, u64)> = m.iter().map(|(&k, &c)| (k, c)).collect();
+                v.sort_unstable();
+                v.iter().map(|&(_, c)| f(c)).sum()
+            }
         }
     }
 }

@@ -177,3 +177,27 @@ proptest! {
         prop_assert!((la.iter().sum::<f64>() / la.len() as f64 - ais).abs() < 1e-9);
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A hashed table once summed in hash order (a different last bit from run to run); both
+    /// representations now sum in code order.
+    #[test]
+    fn sparse_and_dense_tables_agree_bit_for_bit(counts in prop::collection::vec(0u64..50, 2..300)) {
+        let dense = info::JointCounts::from_dense(vec![counts.len() as u64], counts.clone()).unwrap();
+        // The same counts, in the same code order, in a space too large for a dense table.
+        let mut sparse = info::JointCounts::zeros(vec![1 << 40]).unwrap();
+        for (i, &c) in counts.iter().enumerate().filter(|(_, c)| **c > 0) {
+            sparse.add(i as u64 * 1_000_003 + 7, c).unwrap();
+        }
+        prop_assert!(sparse.dense().is_none() && dense.dense().is_some());
+        prop_assert_eq!(dense.entropy().to_bits(), sparse.entropy().to_bits());
+        for e in info::Estimator::ALL {
+            // Shrinkage and NSB depend on the size of the space, which differs here.
+            if !matches!(e, info::Estimator::Shrinkage | info::Estimator::Nsb) {
+                prop_assert_eq!(dense.entropy_with(e).to_bits(), sparse.entropy_with(e).to_bits(), "{:?}", e);
+            }
+        }
+    }
+}
