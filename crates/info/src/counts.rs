@@ -6,8 +6,9 @@
 //! symbols of a series with alphabet `b` use the code `Σ x[t+j] · b^(L−1−j)` (earliest symbol
 //! most significant), so a block's prefix is `code / b^m` and its suffix `code % b^m`.
 //!
-//! Tables with at most [`DENSE_LIMIT`] joint states are dense arrays; larger ones are ordered
-//! maps holding only the observed states. Either way entropies sum their terms in code order, so
+//! Tables with at most [`DENSE_LIMIT`] joint states are dense arrays unless they would be mostly
+//! empty (a short series counted in a large space: its sorted window codes are kept instead);
+//! larger ones are ordered maps holding only the observed states. Either way entropies sum their terms in code order, so
 //! a value does not depend on the representation or on the run (no hash order).
 
 use std::collections::BTreeMap;
@@ -16,6 +17,7 @@ use crate::entropy::{Estimator, estimate_nonzero, plugin_from_iter};
 use crate::error::{InfoError, Result};
 use crate::kernel::{
     CHUNK, Comp, Var, check_aligned, chunk_codes, chunks, comp_radices, count_bytes, count_dense,
+    n_windows,
 };
 use crate::symbol::{Runs, VarRuns};
 
@@ -91,6 +93,23 @@ impl JointCounts {
             Table::Dense(vec![0; space as usize])
         } else {
             Table::Sparse(BTreeMap::new())
+        };
+        Ok(JointCounts {
+            radices,
+            space,
+            total: 0,
+            table,
+        })
+    }
+
+    /// An empty histogram over the given radices that will hold about `entries` observations:
+    /// dense unless [`sparse_is_cheaper`].
+    pub(crate) fn with_room(radices: Vec<u64>, entries: u64) -> Result<Self> {
+        let space = product(&radices)?;
+        let table = if sparse_is_cheaper(space, entries) {
+            Table::Sparse(BTreeMap::new())
+        } else {
+            Table::Dense(vec![0; space as usize])
         };
         Ok(JointCounts {
             radices,
@@ -274,7 +293,7 @@ impl JointCounts {
         }
         // Fast path: keeping a leading run of variables is a division.
         let is_prefix = keep.iter().enumerate().all(|(j, &i)| i == j);
-        let mut out = JointCounts::zeros(radices)?;
+        let mut out = JointCounts::with_room(radices, self.total)?;
         if is_prefix {
             let div = if keep.is_empty() {
                 self.space
@@ -341,7 +360,6 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
     check_aligned(vars)?;
     let radices = comp_radices(vars, comps)?;
     let space = product(&radices)?;
-    let mut out = JointCounts::zeros(radices)?;
 
     // Fast path: a plain histogram of one byte series.
     if let [
@@ -356,29 +374,45 @@ pub(crate) fn tabulate(vars: &[Var<'_>], comps: &[Comp], span: usize) -> Result<
     {
         let mut h = [0u64; 256];
         count_bytes(rs, vars[*var].base as usize, &mut h);
-        if let Table::Dense(d) = &mut out.table {
-            for (o, &c) in d.iter_mut().zip(h.iter()) {
-                *o = c;
-            }
-        }
-        out.total = h.iter().sum();
-        return Ok(out);
+        let counts = h[..space as usize].to_vec();
+        return JointCounts::from_dense(radices, counts);
     }
 
-    if space <= DENSE_LIMIT {
+    let windows = n_windows(&vars[0], span);
+    if !sparse_is_cheaper(space, windows) {
         let counts = count_dense(vars, comps, span, space as usize);
-        out.total = counts.iter().sum();
-        out.table = Table::Dense(counts);
-    } else {
-        let mut codes = vec![0u64; CHUNK];
-        for ch in chunks(&vars[0], span, CHUNK) {
-            chunk_codes(vars, comps, ch, &mut codes);
-            for &c in &codes[..ch.len] {
-                out.add_unchecked(c, 1);
-            }
+        return JointCounts::from_dense(radices, counts);
+    }
+    // Few windows in a large space (a short series, long blocks): sort the window codes rather
+    // than size a table by the space. The table is then in code order, as a dense one.
+    let mut codes = Vec::with_capacity(windows as usize);
+    let mut buf = vec![0u64; CHUNK];
+    for ch in chunks(&vars[0], span, CHUNK) {
+        chunk_codes(vars, comps, ch, &mut buf);
+        codes.extend_from_slice(&buf[..ch.len]);
+    }
+    codes.sort_unstable();
+    let mut runs: Vec<(u64, u64)> = Vec::new();
+    for c in codes {
+        match runs.last_mut() {
+            Some((last, n)) if *last == c => *n += 1,
+            _ => runs.push((c, 1)),
         }
     }
-    Ok(out)
+    Ok(JointCounts {
+        radices,
+        space,
+        total: windows,
+        table: Table::Sparse(runs.into_iter().collect()),
+    })
+}
+
+/// Whether `entries` observations in a joint space of `space` states are better kept as an
+/// ordered map than as a dense table, whose cost (time and memory) grows with the space: always
+/// above [`DENSE_LIMIT`], and for spaces of more than 4096 states that exceed 16 entries per
+/// observation.
+pub(crate) fn sparse_is_cheaper(space: u64, entries: u64) -> bool {
+    space > DENSE_LIMIT || (space > 1 << 12 && space / 16 > entries)
 }
 
 /// Counts of the blocks of every length `1..=max_len` in one pass: the blocks of length
@@ -401,7 +435,7 @@ pub(crate) fn block_counts_upto(v: &Var<'_>, max_len: usize) -> Result<Vec<Joint
             .checked_pow(l as u32)
             .ok_or(InfoError::StateSpaceTooLarge)?;
         let div = b.pow((max_len - l) as u32);
-        let mut c = JointCounts::zeros(vec![radix])?;
+        let mut c = JointCounts::with_room(vec![radix], long.total + max_len as u64)?;
         match (&long.table, &mut c.table) {
             (Table::Dense(src), Table::Dense(dst)) => {
                 for (o, chunk) in dst.iter_mut().zip(src.chunks(div as usize)) {

@@ -201,3 +201,44 @@ proptest! {
         }
     }
 }
+
+/// Dense counts of the `l`-blocks of `x` (alphabet `b`), counted here without the crate's kernel.
+fn dense_block_counts(x: &[u8], b: u64, l: usize) -> info::JointCounts {
+    let space = b.pow(l as u32);
+    let mut counts = vec![0u64; space as usize];
+    for w in x.windows(l) {
+        counts[w.iter().fold(0u64, |c, &s| c * b + s as u64) as usize] += 1;
+    }
+    info::JointCounts::from_dense(vec![space], counts).unwrap()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// Short series in large block spaces take the sorted path (no table sized alphabet^L); its
+    /// values are those of a dense table, bit for bit (same terms, same order, no −0.0).
+    #[test]
+    fn sorted_path_equals_dense_tables_bit_for_bit(
+        (_b, x) in (5u8..=16).prop_flat_map(|b| (Just(b), prop::collection::vec(0..b, 4..120)))
+    ) {
+        let b = info::infer_alphabet(&x).unwrap();
+        let max_len = 6.min(x.len());
+        let got = info::block_entropies(&x, max_len).unwrap();
+        for l in 1..=max_len {
+            let dense = dense_block_counts(&x, b, l);
+            prop_assert!(dense.dense().is_some());
+            let want = dense.entropy();
+            prop_assert_eq!(got[l - 1].to_bits(), want.to_bits(), "L = {}", l);
+            prop_assert_eq!(info::block_entropy(&x, l).unwrap().to_bits(), want.to_bits());
+        }
+        // A histogram of a short series over a large space is not stored densely.
+        let counts = info::block_counts(&x, max_len).unwrap();
+        if b.pow(max_len as u32) > 1 << 12 {
+            prop_assert!(counts.dense().is_none());
+        }
+        let constant = vec![x[0]; x.len()];
+        for h in info::block_entropies(&constant, max_len).unwrap() {
+            prop_assert!(h == 0.0 && h.is_sign_positive());
+        }
+    }
+}
