@@ -13,7 +13,7 @@
 
 use std::collections::BTreeMap;
 
-use crate::entropy::{Estimator, estimate_nonzero, plugin_from_iter};
+use crate::entropy::{Estimator, clean, estimate_nonzero, plugin_from_iter};
 use crate::error::{InfoError, Result};
 use crate::kernel::{
     CHUNK, Comp, Var, check_aligned, chunk_codes, chunks, comp_radices, count_bytes, count_dense,
@@ -348,6 +348,56 @@ impl JointCounts {
             self.add_unchecked(code, n);
         }
         Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Measures on a joint histogram.
+
+impl JointCounts {
+    /// `I(A; B)` between two groups of variables of this histogram (indices into
+    /// [`Self::radices`]), plug-in, in bits.
+    ///
+    /// # Errors
+    /// [`InfoError::InvalidParameter`] if an index is out of range.
+    pub fn mutual_information(&self, a: &[usize], b: &[usize]) -> Result<f64> {
+        let ab: Vec<usize> = a.iter().chain(b).copied().collect();
+        Ok(clean(
+            self.marginal(a)?.entropy() + self.marginal(b)?.entropy()
+                - self.marginal(&ab)?.entropy(),
+        ))
+    }
+
+    /// `H(A | B)` between two groups of variables, plug-in, in bits.
+    ///
+    /// # Errors
+    /// [`InfoError::InvalidParameter`] if an index is out of range.
+    pub fn conditional_entropy(&self, a: &[usize], given: &[usize]) -> Result<f64> {
+        let ab: Vec<usize> = a.iter().chain(given).copied().collect();
+        Ok(clean(
+            self.marginal(&ab)?.entropy() - self.marginal(given)?.entropy(),
+        ))
+    }
+
+    /// `I(A; B | C)` between groups of variables, plug-in, in bits.
+    ///
+    /// # Errors
+    /// [`InfoError::InvalidParameter`] if an index is out of range.
+    pub fn conditional_mutual_information(
+        &self,
+        a: &[usize],
+        b: &[usize],
+        c: &[usize],
+    ) -> Result<f64> {
+        let cat = |x: &[usize], y: &[usize]| -> Vec<usize> { x.iter().chain(y).copied().collect() };
+        let ac = cat(a, c);
+        let bc = cat(b, c);
+        let abc = cat(&cat(a, b), c);
+        Ok(clean(
+            self.marginal(&ac)?.entropy() + self.marginal(&bc)?.entropy()
+                - self.marginal(&abc)?.entropy()
+                - self.marginal(c)?.entropy(),
+        ))
     }
 }
 

@@ -100,6 +100,12 @@ pub(crate) fn non_negative(h: f64) -> f64 {
     if h <= 0.0 { 0.0 } else { h }
 }
 
+/// Removes rounding noise around zero: values within 1e-13 bits of 0 become exactly 0 (for
+/// differences of entropies, which cancel only to rounding).
+pub(crate) fn clean(h: f64) -> f64 {
+    if h.abs() < 1e-13 { 0.0 } else { h }
+}
+
 /// The skeleton every estimator but NSB and shrinkage shares: exactly `0.0` for an empty
 /// histogram or a single occupied bin, otherwise `estimate(n, K_obs)` clamped at `0`.
 fn occupied(counts: &[u64], estimate: impl FnOnce(u64, usize) -> f64) -> f64 {

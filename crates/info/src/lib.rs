@@ -17,8 +17,12 @@
 //! |---|---|
 //! | [`symbol`] | symbols, series, ensembles ([`Runs`], [`Ensemble`]) and label maps ([`SymbolMap`]) |
 //! | [`measures`] | plug-in measures on series and ensembles: entropies, rates, AIS, excess entropy, MI, CMI, TE |
-//! | [`local`] | local (pointwise) values and permutation-surrogate significance tests |
+//! | [`local`] | local (pointwise) information values and permutation-surrogate significance tests |
+//! | [`local_entropy`] | local (pointwise) block entropy, entropy rate and conditional entropy |
 //! | [`counts`] | joint histograms ([`JointCounts`]) and counting windows into them |
+//! | [`divergence`] | relative entropy and cross entropy between the symbol distributions of two series |
+//! | [`dist`] | empirical distributions over events ([`Dist`], PyInform's `Dist`) |
+//! | [`shannon`] | Shannon functions on distributions in any base (entropy, MI, CMI, KL, cross entropy, pointwise values) |
 //! | [`entropy`](mod@entropy) | entropy estimators over counts and bootstrap confidence intervals |
 //! | [`streaming`] | a fixed-memory streaming block-count accumulator ([`BlockAccumulator`]) |
 //! | [`error`] | the typed error ([`InfoError`]) every fallible function returns |
@@ -93,16 +97,22 @@
 //! ```
 
 pub mod counts;
+pub mod dist;
+pub mod divergence;
 pub mod entropy;
 pub mod error;
 mod kernel;
 pub mod local;
+pub mod local_entropy;
 pub mod measures;
+pub mod shannon;
 mod special;
 pub mod streaming;
 pub mod symbol;
 
 pub use counts::{DENSE_LIMIT, JointCounts};
+pub use dist::Dist;
+pub use divergence::{cross_entropy, local_relative_entropy, relative_entropy};
 pub use entropy::{
     ConfidenceInterval, Estimator, bootstrap_ci, chao_shen_entropy, grassberger_entropy,
     grassberger1988_entropy, jackknife_entropy, miller_madow_entropy, nsb_entropy,
@@ -111,15 +121,17 @@ pub use entropy::{
 };
 pub use error::{InfoError, Result};
 pub use local::{
-    Significance, active_information_significance, local_active_information,
-    local_mutual_information, local_transfer_entropy, mutual_information_significance,
-    transfer_entropy_significance,
+    Significance, active_information_significance, local_active_information, local_excess_entropy,
+    local_mutual_information, local_predictive_information, local_transfer_entropy,
+    local_transfer_entropy_given, mutual_information_significance, transfer_entropy_significance,
 };
+pub use local_entropy::{local_block_entropy, local_conditional_entropy, local_entropy_rate};
 pub use measures::{
     active_information, block_counts, block_entropies, block_entropy, block_entropy_rate,
     conditional_entropy, conditional_mutual_information, conditional_transfer_entropy,
     entropy_rate, entropy_with, excess_entropy, histogram, joint_entropy, mutual_information,
-    predictive_information, transfer_entropy, transfer_entropy_with_source_history,
+    predictive_information, predictive_information_past_future, transfer_entropy,
+    transfer_entropy_given, transfer_entropy_with_source_history,
 };
 pub use streaming::BlockAccumulator;
 pub use symbol::{Ensemble, Runs, Symbol, SymbolMap, infer_alphabet};

@@ -12,11 +12,12 @@ use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 
 use crate::counts::DENSE_LIMIT;
+use crate::entropy::clean;
 use crate::error::{InfoError, Result, positive};
 use crate::kernel::{
     Comp, Var, check_aligned, check_window, comp_radices, n_windows, window_codes,
 };
-use crate::measures::{clean, te_layout};
+use crate::measures::{past_future, te_layout};
 use crate::symbol::Runs;
 
 /// Per-window codes of three variables `a`, `b`, `c` (c may be trivial, radix 1).
@@ -155,7 +156,8 @@ impl Triple {
                 let c = t.c.get(z) as f64;
                 let ac = t.ac.get(x * self.rc + z) as f64;
                 let bc = t.bc.get(y * self.rc + z) as f64;
-                ((abc * c) / (ac * bc)).log2()
+                // `+ 0.0`: a ratio of exactly 1 gives +0.0, never −0.0.
+                ((abc * c) / (ac * bc)).log2() + 0.0
             })
             .collect()
     }
@@ -260,10 +262,28 @@ fn te_triple<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     target: &R2,
     k: usize,
 ) -> Result<Triple> {
+    te_given_triple::<R1, R2, R1>(source, target, &[], k)
+}
+
+/// Source, target next and (target history, conditions…) of the transfer-entropy windows.
+fn te_given_triple<R1, R2, R3>(
+    source: &R1,
+    target: &R2,
+    conditions: &[&R3],
+    k: usize,
+) -> Result<Triple>
+where
+    R1: Runs + ?Sized,
+    R2: Runs + ?Sized,
+    R3: Runs + ?Sized,
+{
     positive("k", k as u64)?;
-    let v = vec![Var::new(source)?, Var::new(target)?];
-    let (comps, span) = te_layout(k, 1, 0);
-    triple(&v, &comps[0..1], &comps[1..2], &comps[2..3], span)
+    let mut v = vec![Var::new(source)?, Var::new(target)?];
+    for c in conditions {
+        v.push(Var::new(*c)?);
+    }
+    let (comps, span) = te_layout(k, 1, conditions.len());
+    triple(&v, &comps[0..1], &comps[1..2], &comps[2..], span)
 }
 
 /// Local mutual information `i(x_t; y_t) = log2 p(x_t, y_t) / (p(x_t) p(y_t))`, in bits, one value
@@ -301,6 +321,42 @@ pub fn local_active_information<R: Runs + ?Sized>(x: &R, k: usize) -> Result<Vec
     Ok(ais_triple(x, k)?.local())
 }
 
+/// Local predictive information `log2 p(past, future) / (p(past) p(future))` with `past` and
+/// `future` lengths, in bits, one value per window of length `past + future`
+/// (`n − past − future + 1` per run, Inform's `inform_local_predictive_info`); the mean is
+/// [`crate::predictive_information_past_future`].
+///
+/// ```
+/// use entrobot_info as info;
+/// let x = [0u8, 0, 1, 1, 1, 1, 0, 0, 0];
+/// let local = info::local_predictive_information(&x, 2, 1)?;
+/// assert_eq!(local.len(), 7);
+/// let mean = local.iter().sum::<f64>() / 7.0;
+/// assert!((mean - info::predictive_information_past_future(&x, 2, 1)?).abs() < 1e-12);
+/// # Ok::<(), info::InfoError>(())
+/// ```
+///
+/// # Errors
+/// As [`crate::predictive_information_past_future`].
+pub fn local_predictive_information<R: Runs + ?Sized>(
+    x: &R,
+    past: usize,
+    future: usize,
+) -> Result<Vec<f64>> {
+    let comps = past_future(past, future)?;
+    let v = vec![Var::new(x)?];
+    Ok(triple(&v, &comps[0..1], &comps[1..2], &[], past + future)?.local())
+}
+
+/// Local excess entropy with history `k`: [`local_predictive_information`] with `past =
+/// future = k`, one value per window of length `2k`; the mean is [`crate::excess_entropy`].
+///
+/// # Errors
+/// As [`crate::excess_entropy`].
+pub fn local_excess_entropy<R: Runs + ?Sized>(x: &R, k: usize) -> Result<Vec<f64>> {
+    local_predictive_information(x, k, k)
+}
+
 /// Local transfer entropy `source → target` with target history `k` (source history 1), in
 /// bits, one value per window (`n − k` per run, PyInform `transfer_entropy(…, local=True)`).
 ///
@@ -322,6 +378,35 @@ pub fn local_transfer_entropy<R1: Runs + ?Sized, R2: Runs + ?Sized>(
     k: usize,
 ) -> Result<Vec<f64>> {
     Ok(te_triple(source, target, k)?.local())
+}
+
+/// Local transfer entropy `source → target` with target history `k` given condition series
+/// (PyInform `transfer_entropy(…, condition=…, local=True)`), in bits, one value per window
+/// (`n − k` per run); the mean is [`crate::transfer_entropy_given`].
+///
+/// ```
+/// use entrobot_info as info;
+/// let (s, t, c) = ([0u8, 1, 1, 0, 1, 0, 0, 1], [0u8, 0, 1, 1, 0, 1, 0, 0], [1u8, 0, 0, 1, 1, 0, 1, 0]);
+/// let local = info::local_transfer_entropy_given(&s, &t, &[&c[..]], 1)?;
+/// let mean = local.iter().sum::<f64>() / local.len() as f64;
+/// assert!((mean - info::transfer_entropy_given(&s, &t, &[&c[..]], 1)?).abs() < 1e-12);
+/// # Ok::<(), info::InfoError>(())
+/// ```
+///
+/// # Errors
+/// As [`crate::transfer_entropy_given`].
+pub fn local_transfer_entropy_given<R1, R2, R3>(
+    source: &R1,
+    target: &R2,
+    conditions: &[&R3],
+    k: usize,
+) -> Result<Vec<f64>>
+where
+    R1: Runs + ?Sized,
+    R2: Runs + ?Sized,
+    R3: Runs + ?Sized,
+{
+    Ok(te_given_triple(source, target, conditions, k)?.local())
 }
 
 /// Permutation test of `I(X; Y)`: `y` is kept, the `x` values are shuffled across all time steps.

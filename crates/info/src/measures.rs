@@ -9,7 +9,9 @@
 //! plug-in values do not depend on them.
 
 use crate::counts::{JointCounts, block_counts_upto, tabulate};
-use crate::entropy::Estimator;
+use crate::entropy::{Estimator, clean};
+#[cfg(doc)]
+use crate::error::InfoError;
 use crate::error::{Result, positive};
 use crate::kernel::{Comp, Var, check_aligned, check_window};
 use crate::symbol::Runs;
@@ -37,11 +39,6 @@ pub(crate) fn cmi3(j: &JointCounts) -> Result<f64> {
         - j.entropy()
         - j.marginal(&[2])?.entropy();
     Ok(clean(h))
-}
-
-/// Removes rounding noise around zero: values within 1e-13 bits of 0 become exactly 0.
-pub(crate) fn clean(h: f64) -> f64 {
-    if h.abs() < 1e-13 { 0.0 } else { h }
 }
 
 // --- single-variable entropies ------------------------------------------------------------
@@ -287,6 +284,51 @@ pub fn predictive_information<R: Runs + ?Sized>(x: &R, k: usize) -> Result<f64> 
     excess_entropy(x, k)
 }
 
+/// The window components of the predictive information: `past` symbols, then `future`.
+pub(crate) fn past_future(past: usize, future: usize) -> Result<[Comp; 2]> {
+    positive("past", past as u64)?;
+    positive("future", future as u64)?;
+    Ok([
+        Comp {
+            var: 0,
+            offset: 0,
+            len: past,
+        },
+        Comp {
+            var: 0,
+            offset: past,
+            len: future,
+        },
+    ])
+}
+
+/// Predictive information with independent lengths, in bits: `I(x^(past); x^(future))` between
+/// the `past` symbols of each window and the `future` symbols that follow them, over the
+/// `n − past − future + 1` windows of length `past + future` (Inform's
+/// `inform_predictive_info(…, kpast, kfuture)`); `past = future = k` is [`excess_entropy`].
+///
+/// ```
+/// use entrobot_info as info;
+/// let x = [1u8, 1, 0, 0, 1, 0, 0, 1];
+/// let pi = info::predictive_information_past_future(&x, 2, 1)?;
+/// assert!((pi - 0.918296).abs() < 1e-6); // Inform's unit-test value
+/// assert_eq!(info::predictive_information_past_future(&x, 2, 2)?, info::excess_entropy(&x, 2)?);
+/// # Ok::<(), info::InfoError>(())
+/// ```
+///
+/// # Errors
+/// [`InfoError::InvalidParameter`] if `past` or `future` is 0; [`InfoError::EmptySeries`];
+/// [`InfoError::WindowTooLong`] if no run has `past + future` symbols.
+pub fn predictive_information_past_future<R: Runs + ?Sized>(
+    x: &R,
+    past: usize,
+    future: usize,
+) -> Result<f64> {
+    let comps = past_future(past, future)?;
+    let v = vars1(x)?;
+    mi2(&windows(&v, &comps, past + future)?)
+}
+
 // --- two or more variables ----------------------------------------------------------------
 
 fn pair<R1: Runs + ?Sized, R2: Runs + ?Sized>(x: &R1, y: &R2) -> Result<JointCounts> {
@@ -517,57 +559,45 @@ where
     R2: Runs + ?Sized,
     R3: Runs + ?Sized,
 {
-    positive("k", k as u64)?;
-    let v = vec![Var::new(source)?, Var::new(target)?, Var::new(condition)?];
-    let (comps, span) = te_layout(k, 1, 1);
-    te_value(&windows(&v, &comps, span)?)
+    transfer_entropy_given(source, target, &[condition], k)
 }
 
-// --- measures on counts ---------------------------------------------------------------------
-
-impl JointCounts {
-    /// `I(A; B)` between two groups of variables of this histogram (indices into
-    /// [`Self::radices`]), plug-in, in bits.
-    ///
-    /// # Errors
-    /// [`InfoError::InvalidParameter`] if an index is out of range.
-    pub fn mutual_information(&self, a: &[usize], b: &[usize]) -> Result<f64> {
-        let ab: Vec<usize> = a.iter().chain(b).copied().collect();
-        Ok(clean(
-            self.marginal(a)?.entropy() + self.marginal(b)?.entropy()
-                - self.marginal(&ab)?.entropy(),
-        ))
+/// Transfer entropy `source → target` with target history `k`, given any number of condition
+/// series (PyInform `transfer_entropy(source, target, k, condition=…)` with a 2-D condition):
+/// `I(source_{t−1}; target_t | target^(k)_{t−1}, c1_{t−1}, c2_{t−1}, …)`, in bits, over the
+/// `n − k` windows. No condition is [`transfer_entropy`].
+///
+/// ```
+/// use entrobot_info as info;
+/// let source = [0u8, 1, 1, 0, 1, 0, 0, 1, 1, 1, 0, 0];
+/// let noise = [1u8, 1, 0, 0, 1, 0, 1, 1, 0, 1, 0, 1];
+/// let mut target = vec![0u8];
+/// target.extend_from_slice(&source[..11]);
+/// let plain = info::transfer_entropy(&source, &target, 1)?;
+/// assert_eq!(info::transfer_entropy_given(&source, &target, &[] as &[&[u8]], 1)?, plain);
+/// let given = info::transfer_entropy_given(&source, &target, &[&noise[..], &source[..]], 1)?;
+/// assert_eq!(given, 0.0);
+/// # Ok::<(), info::InfoError>(())
+/// ```
+///
+/// # Errors
+/// As [`transfer_entropy`]; every condition must be aligned with the source and target.
+pub fn transfer_entropy_given<R1, R2, R3>(
+    source: &R1,
+    target: &R2,
+    conditions: &[&R3],
+    k: usize,
+) -> Result<f64>
+where
+    R1: Runs + ?Sized,
+    R2: Runs + ?Sized,
+    R3: Runs + ?Sized,
+{
+    positive("k", k as u64)?;
+    let mut v = vec![Var::new(source)?, Var::new(target)?];
+    for c in conditions {
+        v.push(Var::new(*c)?);
     }
-
-    /// `H(A | B)` between two groups of variables, plug-in, in bits.
-    ///
-    /// # Errors
-    /// [`InfoError::InvalidParameter`] if an index is out of range.
-    pub fn conditional_entropy(&self, a: &[usize], given: &[usize]) -> Result<f64> {
-        let ab: Vec<usize> = a.iter().chain(given).copied().collect();
-        Ok(clean(
-            self.marginal(&ab)?.entropy() - self.marginal(given)?.entropy(),
-        ))
-    }
-
-    /// `I(A; B | C)` between groups of variables, plug-in, in bits.
-    ///
-    /// # Errors
-    /// [`InfoError::InvalidParameter`] if an index is out of range.
-    pub fn conditional_mutual_information(
-        &self,
-        a: &[usize],
-        b: &[usize],
-        c: &[usize],
-    ) -> Result<f64> {
-        let cat = |x: &[usize], y: &[usize]| -> Vec<usize> { x.iter().chain(y).copied().collect() };
-        let ac = cat(a, c);
-        let bc = cat(b, c);
-        let abc = cat(&cat(a, b), c);
-        Ok(clean(
-            self.marginal(&ac)?.entropy() + self.marginal(&bc)?.entropy()
-                - self.marginal(&abc)?.entropy()
-                - self.marginal(c)?.entropy(),
-        ))
-    }
+    let (comps, span) = te_layout(k, 1, conditions.len());
+    te_value(&windows(&v, &comps, span)?)
 }

@@ -16,8 +16,9 @@
 //! [`BlockAccumulator::end_run`] closes the current run: the next pushed symbol starts a new run.
 
 use crate::counts::{DENSE_LIMIT, JointCounts};
+use crate::entropy::clean;
 use crate::error::{InfoError, Result, positive};
-use crate::measures::{clean, mi2};
+use crate::measures::mi2;
 use crate::symbol::Symbol;
 
 /// Streaming counts of the blocks of length `1..=k` over an alphabet of size `b`.

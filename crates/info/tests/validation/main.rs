@@ -3,6 +3,7 @@
 mod api;
 mod common;
 mod estimators;
+mod inform;
 mod properties;
 mod streaming;
 mod vectors;
