@@ -10,6 +10,10 @@
 # sides, computed outside the timings), and prints per figure: PyInform ms, entrobot ms, ratio,
 # and both values. Wall-clock medians over REPS runs after one warm-up (minima printed too: on
 # a shared machine they are the steadier figure).
+#
+# A second table times, in one Python process on the same x and y, the measures PyInform has
+# beyond those five, through the Python package: PyInform's call against the same call to
+# entrobot.compat.pyinform (the package is installed into the venv with `pip install .`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N="${1:-10000000}"
@@ -22,7 +26,9 @@ mkdir -p "$DATA"
 if [ ! -x "$VENV/bin/python" ]; then
   python3 -m venv "$VENV"
 fi
-"$VENV/bin/pip" install -q pyinform numpy
+"$VENV/bin/pip" install -q pyinform==0.2.0 numpy
+"$VENV/bin/pip" install -q --no-deps --force-reinstall .
+"$VENV/bin/pip" install -q gymnasium
 
 X="$DATA/x_$N.u8"
 "$VENV/bin/python" - "$N" "$X" <<'PY'
@@ -84,3 +90,44 @@ print("PyInform minima (ms): " + ", ".join(f"{k} {v:.2f}" for k, v in min_ms.ite
 PY
 echo "entrobot minimum and median (per figure, in order):"
 cat "$DATA/entrobot-wall.txt"
+
+"$VENV/bin/python" - "$X" "$REPS" <<'PY'
+import sys, time, numpy
+import pyinform as p
+import entrobot.compat.pyinform as e
+
+path, reps = sys.argv[1], int(sys.argv[2])
+x = numpy.fromfile(path, dtype=numpy.uint8).astype(numpy.int32)
+y = x.copy()
+y[1:] = numpy.minimum(x[1:], x[:-1])
+c = numpy.roll(x, 3)  # a background series for the conditional transfer entropy
+
+def timed(f):
+    out = f()  # warm-up
+    times = []
+    for _ in range(reps):
+        t = time.perf_counter()
+        out = f()
+        times.append((time.perf_counter() - t) * 1e3)
+    times.sort()
+    return times[len(times) // 2], times[0], out
+
+def value(v):
+    return float(numpy.mean(v)) if isinstance(v, numpy.ndarray) else float(v)
+
+figures = [
+    ("entropy_rate_k3", lambda m: m.entropy_rate(x, 3)),
+    ("cond_H_y|x", lambda m: m.conditional_entropy(x, y)),
+    ("relative_H", lambda m: m.relative_entropy(x, y)),
+    ("cond_TE_k1", lambda m: m.transfer_entropy(x, y, 1, condition=c)),
+    ("local_AIS_k3", lambda m: m.active_info(x, 3, local=True)),
+    ("local_TE_k1", lambda m: m.transfer_entropy(x, y, 1, local=True)),
+]
+print()
+print(f"Python calls, n = {len(x)}, medians (minima) of {reps} runs: PyInform 0.2.0 against entrobot.compat.pyinform")
+print(f"{'figure':<16} {'PyInform ms':>16} {'entrobot ms':>16} {'ratio':>7}  values (PyInform | entrobot)")
+for name, f in figures:
+    pm, pmin, pv = timed(lambda: f(p))
+    em, emin, ev = timed(lambda: f(e))
+    print(f"{name:<16} {pm:>8.1f} ({pmin:>6.1f}) {em:>8.1f} ({emin:>6.1f}) {pm / em:>6.1f}x  {value(pv):.12g} | {value(ev):.12g}")
+PY

@@ -11,12 +11,14 @@ import numpy as np
 from . import _entrobot
 
 
-def symbols(a: np.ndarray) -> np.ndarray:
-    """A non-negative integer array as the 2-D unsigned array the core takes (1-D: one run)."""
+def symbols(a: np.ndarray, top: int | None = None) -> np.ndarray:
+    """A non-negative integer array as the 2-D unsigned array the core takes (1-D: one run);
+    ``top``, the largest symbol, when the caller knows it already (saves a pass)."""
     a = np.asarray(a)
     if a.ndim < 2:
         a = a.reshape(1, -1)
-    top = int(a.max()) if a.size else 0
+    if top is None:
+        top = int(a.max()) if a.size else 0
     dtype = np.uint8 if top < 2**8 else np.uint32 if top < 2**32 else np.uint64
     return np.ascontiguousarray(a, dtype=dtype)
 

@@ -24,7 +24,7 @@ def active_info(series, k, local=False):
     n, m = runs(xs)
     k = ulong(k)
     check_history(xs, n, m, b, k)
-    a = symbols(xs)
+    a = symbols(xs, int(b) - 1)
     if local is True:
         return np.asarray(_entrobot.local_active_info(a, k), dtype=np.float64).reshape(n, m - k)
     return _entrobot.active_info(a, k)

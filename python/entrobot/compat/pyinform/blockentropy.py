@@ -25,7 +25,7 @@ def block_entropy(series, k, local=False):
     n, m = runs(xs)
     k = ulong(k)
     check_history(xs, n, m, b, k)
-    a = symbols(xs)
+    a = symbols(xs, int(b) - 1)
     if local is True:
         return local_entropy(windows(a, k))
     return _entrobot.block_entropy(a, k)

@@ -20,12 +20,12 @@ def conditional_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    max(2, np.amax(us) + 1), max(2, np.amax(vs) + 1)  # PyInform's bases: ValueError if empty
+    bx, by = max(2, np.amax(us) + 1), max(2, np.amax(vs) + 1)  # ValueError if empty
     check_negative(us, vs)
     u, v = us.reshape(-1), vs.reshape(-1)
     if local is True:
         # h(y | x) = h(x, y) − h(x)
         return (local_entropy(combine([u, v])) - local_entropy(u)).reshape(us.shape)
-    a, b = symbols(v), symbols(u)
+    a, b = symbols(v, int(max(bx, by)) - 1), symbols(u, int(max(bx, by)) - 1)
     dtype = np.promote_types(a.dtype, b.dtype)
     return _entrobot.conditional_entropy(a.astype(dtype), b.astype(dtype))

@@ -24,7 +24,7 @@ def entropy_rate(series, k, local=False):
     n, m = runs(xs)
     k = ulong(k)
     check_history(xs, n, m, b, k)
-    a = symbols(xs)
+    a = symbols(xs, int(b) - 1)
     if local is True:
         # h(next | past) = h(past, next) − h(past), over the windows that have a next state.
         return local_entropy(windows(a, k + 1)) - local_entropy(windows(a[:, :-1], k))

@@ -19,11 +19,11 @@ def mutual_info(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    max(2, np.amax(us) + 1), max(2, np.amax(vs) + 1)  # PyInform's bases: ValueError if empty
+    bx, by = max(2, np.amax(us) + 1), max(2, np.amax(vs) + 1)  # ValueError if empty
     check_negative(us, vs)
     u, v = us.reshape(-1), vs.reshape(-1)
     if local is True:
         return local_mi(u, v).reshape(us.shape)
-    a, b = symbols(u), symbols(v)
+    a, b = symbols(u, int(max(bx, by)) - 1), symbols(v, int(max(bx, by)) - 1)
     dtype = np.promote_types(a.dtype, b.dtype)
     return _entrobot.mutual_info(a.astype(dtype), b.astype(dtype))

@@ -24,7 +24,7 @@ def relative_entropy(xs, ys, local=False):
         raise ValueError("timeseries lengths do not match")
     b = max(2, np.amax(us) + 1, np.amax(vs) + 1)
     check_negative(us, vs)
-    a, c = symbols(us.reshape(-1)), symbols(vs.reshape(-1))
+    a, c = symbols(us.reshape(-1), int(b) - 1), symbols(vs.reshape(-1), int(b) - 1)
     dtype = np.promote_types(a.dtype, c.dtype)
     a, c = a.astype(dtype), c.astype(dtype)
     if local is True:

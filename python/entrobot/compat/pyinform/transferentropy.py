@@ -66,20 +66,21 @@ def transfer_entropy(source, target, k, condition=None, local=False):
         if a.size and int(a.min()) < 0:
             raise InformError(ENEGSTATE)
 
-    src, dst = symbols(ys), symbols(xs)
-    dtype = np.promote_types(src.dtype, dst.dtype)
-    src, dst = src.astype(dtype), dst.astype(dtype)
+    # One base for every series (PyInform's b), so one dtype and no extra passes.
+    src, dst = symbols(ys, int(b) - 1), symbols(xs, int(b) - 1)
+    dtype = src.dtype
     if cs is None:
         if local is True:
             te = _entrobot.local_transfer_entropy(src, dst, k)
             return np.asarray(te, dtype=np.float64).reshape(n, m - k)
         return _entrobot.transfer_entropy(src, dst, k)
     # The background states at one time step, as one variable.
-    back = combine([c.reshape(n, m) for c in _conditions(cs, xs)])
+    conds = _conditions(cs, xs)
+    back = conds[0].reshape(n, m) if len(conds) == 1 else combine([c.reshape(n, m) for c in conds])
     if local is True:
         past = windows(dst[:, :-1], k)  # the target's k states before each predicted one
         return local_cmi(src[:, k - 1 : m - 1], dst[:, k:], combine([past, back[:, k - 1 : m - 1]]))
-    cond = symbols(back)
+    cond = symbols(back, int(b) - 1) if len(conds) == 1 else symbols(back)
     dtype = np.promote_types(dtype, cond.dtype)
     return _entrobot.conditional_transfer_entropy(
         src.astype(dtype), dst.astype(dtype), cond.astype(dtype), k
