@@ -20,6 +20,7 @@ pub mod analysis;
 pub mod bench;
 pub mod config;
 pub mod documents;
+pub mod effects;
 pub mod experiment;
 pub mod findings;
 pub mod measures;
