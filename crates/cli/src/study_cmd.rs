@@ -29,9 +29,15 @@ pub struct StudyArgs {
     /// Learning trials (trial i is `reproduce --trial i`).
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     trials: Option<u64>,
-    /// Frozen evaluation runs per policy [default: 20, or evaluation.runs of --config].
+    /// Frozen evaluation runs per policy R [default: evaluation.runs of the configuration,
+    /// 100 unless --config sets it].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     runs: Option<u64>,
+    /// Also decide every finding on the first r runs of each policy, for each r of this
+    /// comma-separated list (power.csv) [default: 1, 2, 5, 10, 20, 50, … below R, and R;
+    /// r > R is refused].
+    #[arg(long, value_name = "r,r,...", value_parser = parse_ladder)]
+    power_ladder: Option<Ladder>,
     /// Master seed.
     #[arg(long)]
     seed: Option<u64>,
@@ -55,6 +61,11 @@ pub struct SweepArgs {
     /// Master seed of every point (unless the plan sweeps `seed`).
     #[arg(long)]
     seed: Option<u64>,
+    /// Also decide every finding on the first r runs of each policy, for each r of this
+    /// comma-separated list (point_power.csv) [default: SPEC §10's ladder of each point's
+    /// runs per policy; r above a point's runs is refused].
+    #[arg(long, value_name = "r,r,...", value_parser = parse_ladder)]
+    power_ladder: Option<Ladder>,
     #[command(flatten)]
     learner: crate::LearnerFlag,
     #[command(flatten)]
@@ -92,6 +103,16 @@ pub struct MergeArgs {
     /// Print the findings as JSON.
     #[arg(long)]
     json: bool,
+}
+
+/// The rungs of `--power-ladder` (one value to clap, not a list of values).
+#[derive(Debug, Clone)]
+struct Ladder(Vec<u64>);
+
+fn parse_ladder(text: &str) -> Result<Ladder, String> {
+    entrobot_lab::effects::parse_ladder(text)
+        .map(Ladder)
+        .map_err(|e| e.to_string())
 }
 
 /// The stop flag set by SIGINT / SIGTERM.
@@ -329,20 +350,6 @@ fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepar
     Ok(study::prepare_new(&shard_dir(&out, &shard), job, shard)?)
 }
 
-/// Whether a configuration file sets `evaluation.runs` itself.
-fn file_sets_runs(file: &ConfigFile) -> Result<bool> {
-    let Some(path) = &file.config else {
-        return Ok(false);
-    };
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read configuration {}", path.display()))?;
-    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
-    Ok(table
-        .get("evaluation")
-        .and_then(|e| e.get("runs"))
-        .is_some())
-}
-
 pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let prepared = match &a.common.resume {
         Some(dir) => {
@@ -351,30 +358,31 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
                 || a.runs.is_some()
                 || a.seed.is_some()
                 || a.learner.learner.is_some()
+                || a.power_ladder.is_some()
             {
                 bail!(
-                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs, --seed or --learner",
+                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs, --seed, --learner or --power-ladder",
                     dir.display()
                 );
             }
             study::prepare_resume(dir)
         }
         None => {
-            let keep_runs = a.runs.is_none() && file_sets_runs(&a.config)?;
+            // The study evaluates with the configuration's runs per policy (one number means
+            // one thing everywhere: `reproduce` uses the same); --runs overrides.
             let config = load(&a.config, |c| {
                 if let Some(s) = a.seed {
                     c.seed = s;
                 }
-                if !keep_runs {
-                    c.evaluation.runs = a.runs.unwrap_or(20);
+                if let Some(r) = a.runs {
+                    c.evaluation.runs = r;
                 }
                 a.learner.apply(c);
             })?;
-            Ok(new_run(
-                Job::study(config, a.trials.unwrap_or(1000)),
-                &a.common,
-                "study",
-            )?)
+            let mut job = Job::study(config, a.trials.unwrap_or(1000));
+            job.power_ladder = a.power_ladder.clone().map(|l| l.0);
+            job.check_ladders()?;
+            Ok(new_run(job, &a.common, "study")?)
         }
     };
     execute(prepared, &a.common, JobKind::Study, started, out)
@@ -388,9 +396,10 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
                 || a.trials.is_some()
                 || a.seed.is_some()
                 || a.learner.learner.is_some()
+                || a.power_ladder.is_some()
             {
                 bail!(
-                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials, --seed or --learner",
+                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials, --seed, --learner or --power-ladder",
                     dir.display()
                 );
             }
@@ -433,7 +442,10 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
                 a.trials,
                 a.seed,
             )?;
-            Ok(new_run(plan.job, &a.common, "sweep")?)
+            let mut job = plan.job;
+            job.power_ladder = a.power_ladder.clone().map(|l| l.0);
+            job.check_ladders()?;
+            Ok(new_run(job, &a.common, "sweep")?)
         }
     };
     execute(prepared, &a.common, JobKind::Sweep, started, out)

@@ -1,6 +1,7 @@
 //! End-to-end tests of the `entrobot` binary.
 
 mod analyze;
+mod answer;
 mod bad_input;
 mod commands;
 mod reproduce;

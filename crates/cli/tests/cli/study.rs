@@ -14,8 +14,10 @@ const SLURM: [&str; 3] = [
 ];
 
 /// The files whose bytes must not depend on threads, shards or interruptions.
-const STUDY_FILES: [&str; 10] = [
+const STUDY_FILES: [&str; 12] = [
     "trials.csv",
+    "power.csv",
+    "effects.csv",
     "by_time.csv",
     "by_stage.csv",
     "findings.csv",

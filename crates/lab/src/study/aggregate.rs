@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 
 use serde::Serialize;
 
+use super::answer::{PowerEffects, answer, answer_text, finding_json};
 use super::record::{TrialRecord, checkpoints, policy_at};
 use crate::measures::Measure;
 use crate::stats::{Estimate, Z95};
@@ -79,7 +80,7 @@ impl FindingCount {
         wilson(self.holds, self.trials)
     }
 
-    fn push(&mut self, f: Option<bool>) {
+    pub(super) fn push(&mut self, f: Option<bool>) {
         if let Some(h) = f {
             self.trials += 1;
             self.holds += h as u64;
@@ -114,6 +115,21 @@ pub struct Aggregator {
     paper_like_8: u64,
     first_paper_like: Vec<u64>,
     first_paper_like_8: Vec<u64>,
+    answer: PowerEffects,
+}
+
+/// A finding's cells in `findings.csv` order: `finding, holds, trials, fraction, ci_low,
+/// ci_high`.
+pub(super) fn finding_cells(id: &str, c: &FindingCount) -> Vec<String> {
+    let ci = c.interval();
+    vec![
+        id.to_string(),
+        c.holds.to_string(),
+        c.trials.to_string(),
+        fmt_opt(c.fraction()),
+        fmt_opt(ci.map(|x| x.0)),
+        fmt_opt(ci.map(|x| x.1)),
+    ]
 }
 
 fn fmt_opt(v: Option<f64>) -> String {
@@ -132,8 +148,9 @@ fn estimate_cells(e: &Estimate) -> [String; 4] {
 }
 
 impl Aggregator {
-    /// An empty aggregate for trials of `moves` learning moves.
-    pub fn new(moves: u64) -> Aggregator {
+    /// An empty aggregate for trials of `moves` learning moves whose findings are also
+    /// decided at the rungs of `ladder` (increasing, ending with the runs per policy).
+    pub fn new(moves: u64, ladder: Vec<u64>) -> Aggregator {
         let checkpoints = checkpoints(moves);
         Aggregator {
             by_time: vec![Measures::default(); checkpoints.len()],
@@ -152,12 +169,14 @@ impl Aggregator {
             paper_like_8: 0,
             first_paper_like: Vec::new(),
             first_paper_like_8: Vec::new(),
+            answer: PowerEffects::new(ladder),
         }
     }
 
     /// Folds in the next trial.
     pub fn push(&mut self, r: &TrialRecord) {
         self.trials += 1;
+        self.answer.push(r);
         for (acc, &t) in self.by_time.iter_mut().zip(&self.checkpoints) {
             push_all(acc, &r.policies[policy_at(&r.policies, t)].means);
         }
@@ -199,6 +218,26 @@ impl Aggregator {
     /// The number of trials folded.
     pub fn trials(&self) -> u64 {
         self.trials
+    }
+
+    /// The number of paper-like trials.
+    pub fn paper_like_trials(&self) -> u64 {
+        self.paper_like
+    }
+
+    /// The findings along the power ladder and the effects.
+    pub fn power_effects(&self) -> &PowerEffects {
+        &self.answer
+    }
+
+    /// The runs per policy the findings are decided with.
+    pub fn runs(&self) -> u64 {
+        self.answer.runs()
+    }
+
+    /// The stated answer (lines of text and the `answer` object) for a study of `seed`.
+    pub fn answer(&self, seed: u64) -> (Vec<String>, serde_json::Value) {
+        answer(&self.answer, &self.findings, self.trials, seed)
     }
 
     /// Each finding over all trials.
@@ -281,8 +320,8 @@ impl Aggregator {
         rows
     }
 
-    /// `findings.csv` rows (`finding, holds, trials, fraction, ci_low, ci_high`), over all
-    /// trials or over the paper-like ones.
+    /// `findings.csv` rows (`finding, holds, trials, fraction, ci_low, ci_high, runs`), over
+    /// all trials or over the paper-like ones.
     pub fn findings_rows(&self, paper_like: bool) -> Vec<Vec<String>> {
         let counts = if paper_like {
             &self.paper_findings
@@ -293,15 +332,9 @@ impl Aggregator {
             .iter()
             .zip(counts)
             .map(|(id, c)| {
-                let ci = c.interval();
-                vec![
-                    id.to_string(),
-                    c.holds.to_string(),
-                    c.trials.to_string(),
-                    fmt_opt(c.fraction()),
-                    fmt_opt(ci.map(|x| x.0)),
-                    fmt_opt(ci.map(|x| x.1)),
-                ]
+                let mut row = finding_cells(id, c);
+                row.push(self.runs().to_string());
+                row
             })
             .collect()
     }
@@ -356,26 +389,18 @@ impl Aggregator {
         *hist.keys().next_back().expect("non-empty")
     }
 
-    /// The summary as JSON: the findings over all and over paper-like trials, paper-like
-    /// counts, distributions' summaries and the most frequent final policies.
-    pub fn summary_json(&self) -> serde_json::Value {
+    /// The summary as JSON: the stated answer of a study of `seed`, the runs per policy, the
+    /// findings over all and over paper-like trials, along the power ladder, the effects,
+    /// paper-like counts, distributions' summaries and the most frequent final policies.
+    pub fn summary_json(&self, seed: u64) -> serde_json::Value {
         let findings = |counts: &[FindingCount; 7]| -> Vec<serde_json::Value> {
             FINDING_IDS
                 .iter()
                 .zip(counts)
-                .map(|(id, c)| {
-                    let ci = c.interval();
-                    serde_json::json!({
-                        "finding": id,
-                        "holds": c.holds,
-                        "trials": c.trials,
-                        "fraction": c.fraction(),
-                        "ci_low": ci.map(|x| x.0),
-                        "ci_high": ci.map(|x| x.1),
-                    })
-                })
+                .map(|(id, c)| finding_json(id, c))
                 .collect()
         };
+        let (power, effects) = self.answer.json();
         let est = |e: Option<Estimate>| e.map(|e| serde_json::json!({"mean": e.mean, "sd": e.sd}));
         let tops: Vec<serde_json::Value> = self
             .final_policies()
@@ -384,8 +409,12 @@ impl Aggregator {
             .map(|(p, c)| serde_json::json!({"policy": p, "trials": c}))
             .collect();
         serde_json::json!({
+            "answer": self.answer(seed).1,
             "trials": self.trials,
+            "runs": self.runs(),
             "findings": findings(&self.findings),
+            "power": power,
+            "effects": effects,
             "paper_like": {
                 "trials": self.paper_like,
                 "with_8_policies": self.paper_like_8,
@@ -401,8 +430,12 @@ impl Aggregator {
 
     /// The printed summary (deterministic: no timing).
     pub fn summary_text(&self, seed: u64, runs: u64) -> String {
-        let mut s = String::new();
         let n = self.trials;
+        let mut s = if n == 0 {
+            String::new()
+        } else {
+            answer_text(&self.answer(seed).0)
+        };
         let _ = writeln!(
             s,
             "Study: {n} learning trials (seed {seed}), every policy evaluated by {runs} frozen runs\n"

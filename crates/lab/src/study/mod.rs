@@ -16,11 +16,13 @@
 //! not grow with the number of trials.
 
 mod aggregate;
+mod answer;
 mod plan;
 mod record;
 mod run;
 
 pub use aggregate::{Accumulator, Aggregator, FINDING_IDS, FindingCount, wilson};
+pub use answer::{PowerEffects, effect_columns};
 pub use plan::{FigureSpec, Plan, figure_measures, parse_plan, set_dotted};
 pub use record::{
     Header, PolicySummary, RECORDS_FILE, RecordsReader, TrialRecord, checkpoints, paper_like,
@@ -91,6 +93,10 @@ pub struct Job {
     pub points: Vec<Point>,
     /// The sweep's figure (`None` for a study).
     pub figure: Option<FigureSpec>,
+    /// The requested power ladder (`--power-ladder`), `None` for SPEC §10's default ladder of
+    /// each point's runs per policy.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub power_ladder: Option<Vec<u64>>,
 }
 
 impl Job {
@@ -104,7 +110,25 @@ impl Job {
                 config,
             }],
             figure: None,
+            power_ladder: None,
         }
+    }
+
+    /// The power ladder of point `p` (SPEC §10): the requested rungs or the default for its
+    /// runs per policy, ending with them; refused when a rung exceeds them.
+    pub fn ladder(&self, p: usize) -> Result<Vec<u64>, crate::effects::LadderError> {
+        crate::effects::ladder_for(
+            self.power_ladder.as_deref(),
+            self.points[p].config.evaluation.runs,
+        )
+    }
+
+    /// Checks every point's ladder (before any trial runs).
+    pub fn check_ladders(&self) -> Result<(), StudyError> {
+        for p in 0..self.points.len() {
+            self.ladder(p).map_err(|e| StudyError::new(e.to_string()))?;
+        }
+        Ok(())
     }
 
     /// The number of units (`points × trials`).

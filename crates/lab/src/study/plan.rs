@@ -263,6 +263,7 @@ pub fn parse_plan(
             trials,
             points,
             figure,
+            power_ladder: None,
         },
     })
 }

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Job, Shard, StudyError};
 use crate::config::ExperimentConfig;
+use crate::effects::{EFFECT_COUNT, Effect, PolicyRuns, power_findings, trial_effects};
 use crate::experiment::reproduce_with;
 use crate::measures::Measure;
 
@@ -18,7 +19,7 @@ use crate::measures::Measure;
 pub const RECORDS_FILE: &str = "records.jsonl";
 
 /// The format tag of the header line.
-pub const FORMAT: &str = "entrobot-records/1";
+pub const FORMAT: &str = "entrobot-records/2";
 
 /// One evaluated policy of a trial, as the aggregates need it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -51,13 +52,29 @@ pub struct TrialRecord {
     pub findings: [Option<bool>; 7],
     /// Every policy of the history, in order.
     pub policies: Vec<PolicySummary>,
+    /// The findings (in `findings` order) decided on runs `0 … r−1` of every policy, for each
+    /// rung `r` of the point's power ladder below its runs per policy (SPEC §10); the rung at
+    /// the runs per policy is `findings`.
+    pub power: Vec<[Option<bool>; 7]>,
+    /// The effects of SPEC §10, in the order of [`crate::effects::EFFECTS`].
+    pub effects: [Effect; EFFECT_COUNT],
 }
 
 impl TrialRecord {
     /// Runs unit `unit` (trial `trial` of point `point`, whose configuration is `config`):
-    /// the single-trial protocol of `reproduce`, summarised.
-    pub fn run(config: &ExperimentConfig, unit: u64, point: usize, trial: u64) -> TrialRecord {
+    /// the single-trial protocol of `reproduce`, summarised, with its findings at each rung
+    /// of `ladder` and its effects.
+    pub fn run(
+        config: &ExperimentConfig,
+        unit: u64,
+        point: usize,
+        trial: u64,
+        ladder: &[u64],
+    ) -> TrialRecord {
         let rep = reproduce_with(config, trial, false);
+        let runs: Vec<PolicyRuns> = rep.policies.iter().map(PolicyRuns::of).collect();
+        let power = power_findings(&runs, ladder, config.evaluation.runs);
+        let effects = trial_effects(&runs);
         let records = &rep.learning.history.records;
         let mut findings = [None; 7];
         for (slot, f) in findings.iter_mut().zip(&rep.findings) {
@@ -80,6 +97,8 @@ impl TrialRecord {
                     means: p.evaluation.estimates().map(|e| e.mean),
                 })
                 .collect(),
+            power,
+            effects,
         }
     }
 
@@ -289,6 +308,7 @@ impl RecordsReader {
             || rec.unit >= self.header.shard.end
             || (rec.point, rec.trial) != (point, trial)
             || rec.policies.is_empty()
+            || Some(rec.power.len() + 1) != self.header.job.ladder(point).ok().map(|l| l.len())
         {
             return Err(StudyError::new(format!(
                 "{at}: record of unit {} where unit {} was expected: the records file is damaged",
@@ -413,7 +433,7 @@ mod tests {
             },
             ..ExperimentConfig::default()
         };
-        let r = TrialRecord::run(&config, 0, 0, 0);
+        let r = TrialRecord::run(&config, 0, 0, 0, &[1, 2]);
         let learning = crate::experiment::learning_trial(&config, 0);
         assert_eq!(r.settle_move, learning.history.last().first_move);
         assert_eq!(r.n_policies(), learning.history.records.len());
@@ -433,6 +453,8 @@ mod tests {
             paper_like: false,
             findings: [Some(true), Some(false), None, None, None, None, None],
             policies: summaries(&[0, 92]),
+            power: vec![[Some(false), None, None, None, None, None, None]],
+            effects: Default::default(),
         };
         let line = encode_line(&rec);
         assert!(line.ends_with('\n') && line.contains('\t'));

@@ -10,6 +10,7 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use super::aggregate::{Aggregator, FINDING_IDS};
+use super::answer;
 use super::record::{FORMAT, Header, RECORDS_FILE, RecordsReader, TrialRecord, encode_line};
 use super::{Job, JobKind, Shard, StudyError};
 use crate::measures::Measure;
@@ -133,6 +134,10 @@ pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyEr
     let job = &p.header.job;
     let end = p.header.shard.end;
     let block = opts.block.max(1);
+    let ladders = (0..job.points.len())
+        .map(|i| job.ladder(i))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| StudyError::new(e.to_string()))?;
     while p.next < end {
         if opts.stop.load(Ordering::SeqCst) {
             break;
@@ -145,7 +150,8 @@ pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyEr
                     return None;
                 }
                 let (point, trial) = job.unit(u);
-                let r = TrialRecord::run(&job.points[point].config, u, point, trial);
+                let ladder = &ladders[point];
+                let r = TrialRecord::run(&job.points[point].config, u, point, trial, ladder);
                 (opts.progress)();
                 Some(r)
             })
@@ -420,6 +426,28 @@ fn stage_all(
     trials_csv
         .write_record(&header_row)
         .map_err(|e| csv_err(&trials_path, e))?;
+    // The per-trial effects (SPEC §10), streamed beside the trials in the same order.
+    let effects_name = if sweep {
+        "sweep_effects.csv"
+    } else {
+        "effects.csv"
+    };
+    let effects_path = out.join(effects_name);
+    let mut effects_csv = csv::Writer::from_writer(BufWriter::new(st.stream(effects_name)?));
+    let mut effects_header: Vec<String> = Vec::new();
+    if sweep {
+        effects_header.push("point".into());
+        effects_header.extend(keys.iter().cloned());
+    }
+    effects_header.push("trial".into());
+    effects_header.extend(answer::effect_columns());
+    effects_csv
+        .write_record(&effects_header)
+        .map_err(|e| csv_err(&effects_path, e))?;
+    let ladders = (0..job.points.len())
+        .map(|i| job.ladder(i))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| StudyError::new(e.to_string()))?;
     let records_path = out.join(RECORDS_FILE);
     let mut records = if restage_records {
         let mut w = BufWriter::new(st.stream(RECORDS_FILE)?);
@@ -435,17 +463,23 @@ fn stage_all(
         None
     };
 
+    let mut all_rungs: Vec<u64> = ladders.iter().flatten().copied().collect();
+    all_rungs.sort_unstable();
+    all_rungs.dedup();
+
     // Per point: one aggregator at a time (units are point-major).
     let mut done: Vec<(usize, Aggregator)> = Vec::new();
     let mut current: Option<(usize, Aggregator)> = None;
     let mut point_rows: Vec<Vec<String>> = Vec::new();
     let mut point_finding_rows: Vec<Vec<String>> = Vec::new();
+    let mut point_power_rows: Vec<Vec<String>> = Vec::new();
     let mut summary = String::new();
     let mut simulated_moves = 0u64;
     let close = |(p, agg): (usize, Aggregator),
                  done: &mut Vec<(usize, Aggregator)>,
                  point_rows: &mut Vec<Vec<String>>,
                  point_finding_rows: &mut Vec<Vec<String>>,
+                 point_power_rows: &mut Vec<Vec<String>>,
                  summary: &mut String| {
         if sweep {
             let params: Vec<String> = job.points[p]
@@ -453,12 +487,20 @@ fn stage_all(
                 .iter()
                 .map(|x| x.value.clone())
                 .collect();
-            point_rows.push(point_row(p, &params, &agg));
+            let mut row = point_row(p, &params, &agg);
+            row.extend(answer::point_cells(agg.power_effects(), &all_rungs));
+            point_rows.push(row);
             for row in agg.findings_rows(false) {
                 let mut r = vec![p.to_string()];
                 r.extend(params.iter().cloned());
                 r.extend(row);
                 point_finding_rows.push(r);
+            }
+            for row in agg.power_effects().power_rows() {
+                let mut r = vec![p.to_string()];
+                r.extend(params.iter().cloned());
+                r.extend(row);
+                point_power_rows.push(r);
             }
             summary.push_str(&point_summary(job, p, &agg));
         } else {
@@ -479,11 +521,13 @@ fn stage_all(
                         &mut done,
                         &mut point_rows,
                         &mut point_finding_rows,
+                        &mut point_power_rows,
                         &mut summary,
                     );
                 }
                 let moves = job.points[r.point].config.learning.moves;
-                current = Some((r.point, Aggregator::new(moves)));
+                let ladder = ladders[r.point].clone();
+                current = Some((r.point, Aggregator::new(moves, ladder)));
             }
             let (_, agg) = current.as_mut().expect("set above");
             agg.push(&r);
@@ -499,6 +543,16 @@ fn stage_all(
             trials_csv
                 .write_record(&row)
                 .map_err(|e| csv_err(&trials_path, e))?;
+            let mut row: Vec<String> = Vec::with_capacity(effects_header.len());
+            if sweep {
+                row.push(r.point.to_string());
+                row.extend(job.points[r.point].params.iter().map(|x| x.value.clone()));
+            }
+            row.push(r.trial.to_string());
+            row.extend(answer::effect_cells(&r));
+            effects_csv
+                .write_record(&row)
+                .map_err(|e| csv_err(&effects_path, e))?;
         }
         if reader.next_unit() != s.end {
             return Err(StudyError::new(format!(
@@ -518,9 +572,14 @@ fn stage_all(
             &mut done,
             &mut point_rows,
             &mut point_finding_rows,
+            &mut point_power_rows,
             &mut summary,
         );
     }
+    let mut inner = effects_csv
+        .into_inner()
+        .map_err(|e| io_err(&effects_path, e.into_error()))?;
+    inner.flush().map_err(|e| io_err(&effects_path, e))?;
     let mut inner = trials_csv
         .into_inner()
         .map_err(|e| io_err(&trials_path, e.into_error()))?;
@@ -531,13 +590,17 @@ fn stage_all(
 
     let stat_header = ["measure", "trials", "mean", "sd", "ci_low", "ci_high"];
     let findings_header = [
-        "finding", "holds", "trials", "fraction", "ci_low", "ci_high",
+        "finding", "holds", "trials", "fraction", "ci_low", "ci_high", "runs",
+    ];
+    let power_header = [
+        "runs", "finding", "holds", "trials", "fraction", "ci_low", "ci_high",
     ];
     let json;
     if sweep {
         let mut h: Vec<String> = vec!["point".into()];
         h.extend(keys.iter().cloned());
         h.extend(point_columns());
+        h.extend(answer::point_columns(&all_rungs));
         let h: Vec<&str> = h.iter().map(String::as_str).collect();
         stage_rows(st, "points.csv", &h, point_rows)?;
         let mut h: Vec<String> = vec!["point".into()];
@@ -545,12 +608,23 @@ fn stage_all(
         h.extend(findings_header.iter().map(|s| s.to_string()));
         let h: Vec<&str> = h.iter().map(String::as_str).collect();
         stage_rows(st, "point_findings.csv", &h, point_finding_rows)?;
+        let mut h: Vec<String> = vec!["point".into()];
+        h.extend(keys.iter().cloned());
+        h.extend(power_header.iter().map(|s| s.to_string()));
+        let h: Vec<&str> = h.iter().map(String::as_str).collect();
+        stage_rows(st, "point_power.csv", &h, point_power_rows)?;
         json = serde_json::json!({"points": job.points.len(), "trials_per_point": job.trials});
     } else {
         let agg = match done.pop() {
             Some((_, a)) => a,
-            None => Aggregator::new(job.points[0].config.learning.moves),
+            None => Aggregator::new(job.points[0].config.learning.moves, ladders[0].clone()),
         };
+        stage_rows(
+            st,
+            "power.csv",
+            &power_header,
+            agg.power_effects().power_rows(),
+        )?;
         let mut h = vec!["t"];
         h.extend(stat_header);
         stage_rows(st, "by_time.csv", &h, agg.by_time_rows())?;
@@ -583,7 +657,7 @@ fn stage_all(
         )?;
         let c = &job.points[0].config;
         summary = agg.summary_text(c.seed, c.evaluation.runs);
-        json = agg.summary_json();
+        json = agg.summary_json(c.seed);
         st.json("summary.json", &json)?;
     }
     st.bytes("summary.txt", summary.as_bytes())?;
@@ -638,10 +712,7 @@ fn point_row(p: usize, params: &[String], agg: &Aggregator) -> Vec<String> {
     row.push(agg.trials().to_string());
     row.push(opt(agg.n_policies_estimate().map(|e| e.mean)));
     row.push(opt(agg.settle_estimate().map(|e| e.mean)));
-    let pl = agg.summary_json()["paper_like"]["trials"]
-        .as_u64()
-        .unwrap_or(0);
-    row.push((pl as f64 / agg.trials() as f64).to_string());
+    row.push((agg.paper_like_trials() as f64 / agg.trials() as f64).to_string());
     for c in agg.findings() {
         let ci = c.interval();
         row.extend([
@@ -685,9 +756,11 @@ fn point_summary(job: &Job, p: usize, agg: &Aggregator) -> String {
         .collect();
     let np = agg.n_policies_estimate().map_or(0.0, |e| e.mean);
     format!(
-        "point {p} ({}): {} trials, {np:.2} policies; {}\n",
+        "point {p} ({}): {} trials, {np:.2} policies, {} runs per policy; {}\n{}",
         params.join(", "),
         agg.trials(),
-        fr.join(", ")
+        agg.runs(),
+        fr.join(", "),
+        super::answer::point_line(agg.power_effects())
     )
 }
