@@ -165,7 +165,7 @@ fn identical_for_any_thread_count_and_after_a_merge() {
         .collect();
     assert_eq!(idx, (0..24).collect::<Vec<_>>());
     let findings = std::fs::read_to_string(one.join("findings.csv")).unwrap();
-    assert!(findings.starts_with("finding,holds,trials,fraction,ci_low,ci_high\nC1,"));
+    assert!(findings.starts_with("finding,holds,trials,fraction,ci_low,ci_high,runs\nC1,"));
     assert_eq!(findings.lines().count(), 8);
     // by_time: checkpoints 0, 10, ..., 500 and final, six measures each.
     let by_time = std::fs::read_to_string(one.join("by_time.csv")).unwrap();
