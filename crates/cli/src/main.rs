@@ -431,7 +431,14 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
     write_reproduction(&a.out, &rep, invocation)?;
     // Figures, report.html and replay.html, read back from the files just written.
     report_cmd::write_report(&a.out)?;
-    writeln!(out, "\nResults written to {}/", a.out.display())?;
+    writeln!(out, "\nResults written to {}/\n", a.out.display())?;
+    // The closing lines: how this trial compares with the paper's, and where to look next
+    // (the same lines as findings.json's `comparison`, which the report shows).
+    let comparison =
+        entrobot_lab::comparison::compare(&config, a.trial, &rep.learning.history.records);
+    for line in &comparison.lines {
+        writeln!(out, "{line}")?;
+    }
     Ok(())
 }
 

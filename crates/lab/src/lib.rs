@@ -18,6 +18,7 @@
 
 pub mod analysis;
 pub mod bench;
+pub mod comparison;
 pub mod config;
 pub mod documents;
 pub mod effects;
@@ -25,6 +26,7 @@ pub mod experiment;
 pub mod findings;
 pub mod measures;
 pub mod output;
+pub mod provenance;
 pub mod stats;
 pub mod study;
 pub mod tables;

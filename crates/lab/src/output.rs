@@ -49,8 +49,13 @@ pub struct Manifest<'a> {
     pub tool: &'static str,
     /// The version of entrobot.
     pub version: &'static str,
+    /// What built it: `git_describe`, `rustc`, `target`.
+    #[serde(flatten)]
+    pub build: crate::provenance::Build,
     /// The master seed.
     pub seed: u64,
+    /// The trial index (SPEC §8: its stream index; 0 unless `--trial`).
+    pub trial: u64,
     /// The full configuration, every key.
     pub config: &'a ExperimentConfig,
     /// Command line and wall time (the only fields that differ between identical runs).
@@ -195,7 +200,9 @@ fn stage_reproduction(
         &Manifest {
             tool: "entrobot",
             version: env!("CARGO_PKG_VERSION"),
+            build: crate::provenance::BUILD,
             seed: rep.config.seed,
+            trial: rep.trial,
             config: &rep.config,
             invocation,
             timings: rep.timings,
@@ -367,6 +374,8 @@ fn stage_reproduction(
         policies: usize,
         runs: u64,
         findings: &'a [crate::findings::Finding],
+        /// How the trial compares with the paper's, and the seed's first paper-like trial.
+        comparison: crate::comparison::Comparison,
     }
     st.json(
         "findings.json",
@@ -376,6 +385,11 @@ fn stage_reproduction(
             policies: rep.policies.len(),
             runs: rep.config.evaluation.runs,
             findings: &rep.findings,
+            comparison: crate::comparison::compare(
+                &rep.config,
+                rep.trial,
+                &rep.learning.history.records,
+            ),
         },
     )?;
     Ok(())

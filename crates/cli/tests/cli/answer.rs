@@ -218,3 +218,71 @@ fn a_ladder_above_the_runs_is_refused_before_any_work() {
     let rungs: Vec<&str> = power.iter().step_by(7).map(|r| r[0].as_str()).collect();
     assert_eq!(rungs, ["1", "3", "6"]);
 }
+
+#[test]
+fn reproduce_names_the_first_paper_like_trial_and_records_its_build() {
+    let tmp = tempfile::tempdir().unwrap();
+    let rep = tmp.path().join("rep");
+    let printed = ok(&[
+        "reproduce",
+        "--seed",
+        "7",
+        "--runs",
+        "2",
+        "--out",
+        rep.to_str().unwrap(),
+    ]);
+    let last = printed.trim_end().lines().last().unwrap();
+    let prefix = "first paper-like trial of seed 7: entrobot reproduce --seed 7 --trial ";
+    assert!(last.starts_with(prefix), "{printed}");
+    let t: usize = last[prefix.len()..].parse().unwrap();
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(rep.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["trial"], 0);
+    assert!(
+        manifest["git_describe"]
+            .as_str()
+            .is_some_and(|s| !s.is_empty())
+    );
+    assert!(manifest["rustc"].as_str().unwrap().starts_with("rustc "));
+    assert!(manifest["target"].as_str().unwrap().contains('-'));
+    let findings: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(rep.join("findings.json")).unwrap()).unwrap();
+    assert_eq!(findings["comparison"]["first_paper_like_trial"], t);
+    // The study of that seed marks it paper-like, and no trial before it.
+    let st = tmp.path().join("st");
+    let trials = (t + 1).to_string();
+    ok(&[
+        "study",
+        "--trials",
+        &trials,
+        "--runs",
+        "1",
+        "--seed",
+        "7",
+        "--out",
+        st.to_str().unwrap(),
+    ]);
+    let h = header(&st.join("trials.csv"));
+    let col = h.iter().position(|c| c == "paper_like").unwrap();
+    let marks: Vec<String> = rows(&st.join("trials.csv"))
+        .iter()
+        .map(|r| r[col].clone())
+        .collect();
+    assert_eq!(marks.last().map(String::as_str), Some("1"));
+    assert!(marks[..t].iter().all(|m| m == "0"), "{marks:?}");
+    // Replaying it says it is like the paper's, and names itself.
+    let again = ok(&[
+        "reproduce",
+        "--seed",
+        "7",
+        "--runs",
+        "2",
+        "--trial",
+        &t.to_string(),
+        "--out",
+        tmp.path().join("rep2").to_str().unwrap(),
+    ]);
+    assert!(again.contains("This trial is like the paper's"), "{again}");
+    assert!(again.trim_end().ends_with(&format!("--trial {t}")));
+}

@@ -25,8 +25,8 @@ pub use aggregate::{Accumulator, Aggregator, FINDING_IDS, FindingCount, wilson};
 pub use answer::{PowerEffects, effect_columns};
 pub use plan::{FigureSpec, Plan, figure_measures, parse_plan, set_dotted};
 pub use record::{
-    Header, PolicySummary, RECORDS_FILE, RecordsReader, TrialRecord, checkpoints, paper_like,
-    policy_at,
+    Change, Header, PolicySummary, RECORDS_FILE, RecordsReader, STORY, TrialRecord, checkpoints,
+    paper_like, policy_at, story_changes,
 };
 pub use run::{
     Finished, Outcome, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume, run_units,

@@ -136,6 +136,34 @@ const L: usize = 1;
 const R: usize = 2;
 const A: usize = 3;
 
+/// One change of a policy history in one state: `(state, from, to)` (`None` is RAND).
+pub type Change = (usize, Option<usize>, Option<usize>);
+
+/// The paper's story (its Table 1): the changes of the states `none`, `FL+FR`, `FR` and `FL`,
+/// in order.
+pub const STORY: [Change; 5] = [
+    (NONE, None, Some(F)),
+    (FL_FR, None, Some(A)),
+    (FR, None, Some(A)),
+    (FL, None, Some(R)),
+    (FR, Some(A), Some(L)),
+];
+
+/// Every change a history makes in the states `none`, `FL`, `FR` and `FL+FR` (the states of
+/// [`STORY`]), in order ([`paper_like`] is whether they are exactly the story).
+pub fn story_changes(history: &[PolicyRecord]) -> Vec<Change> {
+    let mut changes = Vec::new();
+    for w in history.windows(2) {
+        for s in [NONE, FL, FR, FL_FR] {
+            let (from, to) = (w[0].policy.get(s), w[1].policy.get(s));
+            if from != to {
+                changes.push((s, from, to));
+            }
+        }
+    }
+    changes
+}
+
 /// Whether a policy history tells the paper's story (its Table 1): the changes it makes in
 /// the states `none`, `FL+FR`, `FR` and `FL` — ignoring every other state — are exactly, in
 /// this order, `none` RAND→F, `FL+FR` RAND→A, `FR` RAND→A, `FL` RAND→R, then `FR` A→L, and no
@@ -143,13 +171,6 @@ const A: usize = 3;
 /// policy change (possible only with `learner.update = "on-reward"`) are taken in bitmask
 /// order.
 pub fn paper_like(history: &[PolicyRecord]) -> bool {
-    const STORY: [(usize, Option<usize>, Option<usize>); 5] = [
-        (NONE, None, Some(F)),
-        (FL_FR, None, Some(A)),
-        (FR, None, Some(A)),
-        (FL, None, Some(R)),
-        (FR, Some(A), Some(L)),
-    ];
     let policies: Vec<&Policy> = history.iter().map(|r| &r.policy).collect();
     let mut changes = Vec::new();
     for w in policies.windows(2) {

@@ -198,6 +198,8 @@ pub struct Finished {
 struct StudyManifest<'a> {
     tool: &'static str,
     version: &'static str,
+    #[serde(flatten)]
+    build: crate::provenance::Build,
     kind: JobKind,
     trials_per_point: u64,
     points: usize,
@@ -666,6 +668,7 @@ fn stage_all(
         &StudyManifest {
             tool: "entrobot",
             version: env!("CARGO_PKG_VERSION"),
+            build: crate::provenance::BUILD,
             kind: job.kind,
             trials_per_point: job.trials,
             points: job.points.len(),
