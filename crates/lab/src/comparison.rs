@@ -39,6 +39,27 @@ fn list(changes: &[Change]) -> String {
         .join(", ")
 }
 
+/// The closing lines are wrapped to this many characters (the terminal tables' width).
+pub const WIDTH: usize = 100;
+
+/// `text` split at spaces into lines of at most `width` characters (a longer word stays
+/// whole), continuation lines indented by two spaces.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for word in text.split(' ') {
+        let len = line.chars().count();
+        if len > 0 && len + 1 + word.chars().count() > width {
+            lines.push(std::mem::replace(&mut line, "  ".to_string()));
+        } else if len > 0 && !line.trim().is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    lines.push(line);
+    lines
+}
+
 /// The comparison of one trial with the paper's.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Comparison {
@@ -111,10 +132,11 @@ pub fn compare(config: &ExperimentConfig, trial: u64, history: &[PolicyRecord]) 
         first_paper_like_trial(config)
     };
     let seed = config.seed;
-    let mut lines = vec![
-        verdict.clone(),
-        "One trial is one sample: `entrobot study` runs 1000 trials and says how often each finding holds and how large each effect is.".to_string(),
-    ];
+    let mut lines = wrap(&verdict, WIDTH);
+    lines.extend(wrap(
+        "One trial is one sample: `entrobot study` runs 1000 trials and says how often each finding holds and how large each effect is.",
+        WIDTH,
+    ));
     lines.push(match first {
         Some(t) => format!(
             "first paper-like trial of seed {seed}: entrobot reproduce --seed {seed} --trial {t}"
@@ -136,6 +158,16 @@ pub fn compare(config: &ExperimentConfig, trial: u64, history: &[PolicyRecord]) 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn lines_are_wrapped() {
+        let text = "a ".repeat(120);
+        let lines = wrap(text.trim_end(), 100);
+        assert!(lines.iter().all(|l| l.chars().count() <= 100), "{lines:?}");
+        assert!(lines[1].starts_with("  a"));
+        assert_eq!(lines.join(" ").split_whitespace().count(), 120);
+        assert_eq!(wrap("short", 100), ["short"]);
+    }
 
     #[test]
     fn departures_in_words() {

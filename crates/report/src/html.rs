@@ -235,17 +235,39 @@ fn inline_svg(svg: &str) -> &str {
     }
 }
 
+/// The trial index and the closing lines of `reproduce` (`findings.json`'s `trial` and
+/// `comparison.lines`; absent in directories written before they existed).
+fn trial_and_comparison(r: &Results) -> (Option<u64>, Vec<String>) {
+    let doc: Option<serde_json::Value> = std::fs::read_to_string(r.dir.join("findings.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str(&t).ok());
+    let Some(doc) = doc else {
+        return (None, Vec::new());
+    };
+    let lines = doc["comparison"]["lines"]
+        .as_array()
+        .map(|v| {
+            v.iter()
+                .filter_map(|l| l.as_str().map(String::from))
+                .collect()
+        })
+        .unwrap_or_default();
+    (doc["trial"].as_u64(), lines)
+}
+
 /// The whole `report.html`.
 pub fn report_html(r: &Results, figures: &[Figure]) -> String {
     let m = &r.manifest;
+    let (trial, closing) = trial_and_comparison(r);
+    let trial = trial.map_or(String::new(), |t| format!(" · trial {t}"));
     let mut h = String::with_capacity(400_000);
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\
-         <title>entrobot report — seed {seed}</title><style>{CSS}</style></head><body>\n\
-         <h1>Does learning imply a decrease in the entropy of behaviour?</h1>\
-         <p>entrobot {ver} · seed <b id=\"seed\">{seed}</b> · learning trial of {lm} moves, \
+         <title>entrobot report — seed {seed}{trial}</title><style>{CSS}</style></head><body>\n\
+         <h1>Does learning imply a decrease in the entropy of behaviour? (seed {seed}{trial})</h1>\
+         <p>entrobot {ver} · seed <b id=\"seed\">{seed}</b>{trial} · learning trial of {lm} moves, \
          {np} policies · {runs} frozen run{plural} of {em} moves per policy. Every number on \
          this page is read from the results directory's files; nothing is recomputed.</p>\n",
         seed = m.seed,
@@ -349,6 +371,13 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
          two standard errors of the difference. One trial is a sample of one.</p>{}",
         findings_list(r)
     );
+    if !closing.is_empty() {
+        h.push_str("<div id=\"comparison\">");
+        for l in &closing {
+            let _ = write!(h, "<p>{}</p>", esc(l));
+        }
+        h.push_str("</div>");
+    }
     h.push('\n');
     let states: Vec<String> = SensorState::all().map(|s| s.name()).collect();
     let _ = write!(

@@ -296,6 +296,29 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
          figure svg{max-width:100%;height:auto}pre{background:#f6f6f6;padding:.8em;overflow-x:auto;font-size:.85em}\
          </style></head><body>\n<h1>entrobot study: how often do the paper's findings hold?</h1>\n",
     );
+    // The stated answer, as summary.json gives it (every number from the study).
+    let answer: Vec<String> = std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+        .and_then(|j| {
+            j["answer"]["text"].as_array().map(|v| {
+                v.iter()
+                    .filter_map(|l| l.as_str().map(String::from))
+                    .collect()
+            })
+        })
+        .unwrap_or_default();
+    if let Some((head, items)) = answer.split_first() {
+        let _ = write!(
+            h,
+            "<section id=\"answer\"><h2>The answer</h2><p>{}</p><ul>",
+            esc(head)
+        );
+        for l in items {
+            let _ = write!(h, "<li>{}</li>", esc(l.trim_start_matches("- ")));
+        }
+        h.push_str("</ul><p>Effects in <code>effects.csv</code>, findings along the power ladder in <code>power.csv</code>.</p></section>\n");
+    }
     h.push_str("<h2>Findings (SPEC §9)</h2>\n");
     h.push_str(&findings_table(dir)?);
     h.push_str(

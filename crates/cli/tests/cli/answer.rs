@@ -155,6 +155,13 @@ fn effects_and_the_answer_are_written() {
         "{}",
         text[0]
     );
+    // study.html opens with the same answer.
+    let html = std::fs::read_to_string(dir.join("study.html")).unwrap();
+    let at = html
+        .find("id=\"answer\"")
+        .expect("study.html has the answer");
+    assert!(at < html.find("Findings (SPEC").unwrap());
+    assert!(html.contains("30 learning trials (seed 9)"));
     let f = header(&dir.join("findings_paper_like.csv"));
     assert_eq!(f.last().map(String::as_str), Some("runs"));
 }
@@ -249,6 +256,11 @@ fn reproduce_names_the_first_paper_like_trial_and_records_its_build() {
     let findings: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(rep.join("findings.json")).unwrap()).unwrap();
     assert_eq!(findings["comparison"]["first_paper_like_trial"], t);
+    // The report says the same, and its title and heading name seed and trial.
+    let html = std::fs::read_to_string(rep.join("report.html")).unwrap();
+    assert!(html.contains("<title>entrobot report — seed 7 · trial 0</title>"));
+    assert!(html.contains("(seed 7 · trial 0)</h1>"));
+    assert!(html.contains(&format!("entrobot reproduce --seed 7 --trial {t}</p>")));
     // The study of that seed marks it paper-like, and no trial before it.
     let st = tmp.path().join("st");
     let trials = (t + 1).to_string();
