@@ -29,7 +29,7 @@
 //! | `kernel` (private) | the window walk over runs and the vectorised dense histogram kernel |
 //! | `special` (private) | digamma, log-gamma differences and the NSB prior |
 //!
-//! ## Conventions (PyInform 0.2 / JIDT, see `shared/vectors/README.md`)
+//! ## Conventions (PyInform 0.2 / JIDT, see the repository's `tests/vectors/README.md`)
 //!
 //! - **Units:** every value is in **bits** (log base 2), except [`plugin_entropy_base`].
 //! - **Windows overlap:** `H(L)` counts the `n − L + 1` windows of length `L`.
@@ -60,7 +60,7 @@
 //!
 //! ## Reference values matched (tests under `tests/validation`)
 //!
-//! Every value of `shared/vectors` whose definition is implemented here is matched to 1e-9
+//! Every value of the repository's `tests/vectors` whose definition is implemented here is matched to 1e-9
 //! relative / 1e-12 absolute: block entropies, AIS, entropy rates, excess entropies (also JIDT's
 //! log-base-b values), MI, conditional entropy, TE, the pooled ensemble values, plug-in,
 //! Miller–Madow, Chao–Shen, Zhang, shrinkage and Grassberger (1988 = infomeasure, 2003 = dit's

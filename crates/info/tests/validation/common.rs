@@ -1,10 +1,10 @@
-//! Shared helpers: locating `shared/`, tolerant comparison.
+//! Common helpers: locating the reference vectors, tolerant comparison.
 
 use std::path::PathBuf;
 
-/// `shared/vectors` beside the repository: `../../../shared` from `crates/info`.
+/// The repository's `tests/vectors` (see its README): `../../tests/vectors` from `crates/info`.
 pub fn vectors_dir() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/vectors")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/vectors")
 }
 
 pub fn load_json(name: &str) -> serde_json::Value {

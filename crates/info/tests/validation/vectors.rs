@@ -1,4 +1,4 @@
-//! Every reference value of `shared/vectors` that entrobot-info's definitions share.
+//! Every reference value of `tests/vectors` that entrobot-info's definitions share.
 
 use entrobot_info as info;
 use info::Estimator;
