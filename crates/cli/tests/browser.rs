@@ -277,10 +277,20 @@ fn report_and_replay_work_in_headless_chromium() {
                 "CI is set but chromedriver or chromium is not installed (apt-get install chromium chromium-driver)"
             );
         }
-        eprintln!(
-            "SKIPPED browser test: chromedriver or chromium not found \
-             (install Debian's chromium and chromium-driver to run it)"
-        );
+        let why = "browser test (crates/cli/tests/browser.rs): chromedriver or chromium not found \
+                   (install Debian's chromium and chromium-driver to run it)";
+        eprintln!("SKIPPED {why}");
+        // libtest hides what a passing test prints: scripts/test.sh names the skip at its end.
+        if let Some(log) = std::env::var_os("ENTROBOT_SKIP_LOG") {
+            use std::io::Write;
+            if let Ok(mut f) = std::fs::OpenOptions::new()
+                .create(true)
+                .append(true)
+                .open(log)
+            {
+                let _ = writeln!(f, "{why}");
+            }
+        }
         return;
     };
 
