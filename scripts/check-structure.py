@@ -316,10 +316,59 @@ def read_allow():
     return entries
 
 
+def self_test():
+    """The rules on a made-up workspace: each violation found, each non-violation not."""
+    import tempfile
+
+    global ROOT, ALLOW
+    saved = ROOT, ALLOW
+    with tempfile.TemporaryDirectory() as tmp:
+        ROOT = Path(tmp)
+        ALLOW = ROOT / "allow.txt"
+        files = {
+            # lib.rs re-exports and has code that calls a child: no edge back from the children
+            # that import through it, so no cycle.
+            "crates/a/src/lib.rs": "mod long;\nmod ok;\nmod x;\nmod y;\nmod study;\npub use ok::Thing;\n"
+            "pub fn f() -> ok::Thing { ok::make() }\n",
+            "crates/a/src/ok.rs": "pub struct Thing;\npub fn make() -> Thing { Thing }\n"
+            + "// filler\n" * 640
+            + "#[cfg(test)]\nmod tests {\n"
+            + "    // test lines do not count\n" * 100
+            + "}\n",
+            "crates/a/src/long.rs": "use crate::Thing; // through lib.rs to ok.rs\n" + "// filler\n" * 650,
+            # x -> y (inline path) and y -> x (use with braces): a cycle.
+            "crates/a/src/x.rs": "pub fn gx() { crate::y::gy() }\n",
+            "crates/a/src/y.rs": "use crate::{x::{gx}};\npub fn gy() { let _ = \"crate::ok::make\"; }\n",
+            # a directory module: study/mod.rs declares plan; plan uses super: mod.rs <-> plan only
+            # if mod.rs uses plan's items in code, which it does not here.
+            "crates/a/src/study/mod.rs": "mod plan;\npub use plan::Plan;\n",
+            "crates/a/src/study/plan.rs": "use super::super::ok::Thing;\npub struct Plan(Thing);\n",
+        }
+        for rel_path, text in files.items():
+            path = ROOT / rel_path
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text(text)
+        (ROOT / "crates/a/Cargo.toml").write_text("[package]\n")
+        found = offenders()
+        want = {"lines crates/a/src/long.rs", "cycle crates/a/src/x.rs crates/a/src/y.rs"}
+        assert set(found) == want, f"self-test: found {sorted(found)}, want {sorted(want)}"
+        ALLOW.write_text("lines crates/a/src/long.rs\ncycle crates/a/src/y.rs crates/a/src/x.rs\n")
+        assert sorted(read_allow()) == sorted(want)
+        ALLOW.write_text("lines crates/a/src/long.rs\ncycle crates/a/src/x.rs crates/a/src/y.rs\nlines crates/a/src/ok.rs\n")
+        stale = [k for k in read_allow() if k not in found]
+        assert stale == ["lines crates/a/src/ok.rs"], stale
+    ROOT, ALLOW = saved
+    print("structure self-test: 651 lines and a two-file cycle found; test modules, re-exports "
+          "and strings ignored; a stale allowance detected")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--list", action="store_true", help="print the offenders as allow-list lines")
+    ap.add_argument("--self-test", action="store_true", help="check the rules on a made-up workspace first")
     args = ap.parse_args()
+    if args.self_test:
+        self_test()
     found = offenders()
     if args.list:
         for key in sorted(found):

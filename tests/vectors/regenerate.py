@@ -178,7 +178,7 @@ def im_te(x, y):
 # ---------------------------------------------------------------- the two files
 
 
-def small_case_values(case, x):
+def small_case_values(x):
     from dit.inference.estimators import entropy_1, entropy_2
     from pyinform import active_info, block_entropy, entropy_rate
 
@@ -257,7 +257,7 @@ def small_cases():
             "alphabet_b": max(2, max(series) + 1),
             "n": len(series),
             "block_counts": counts,
-            "values": small_case_values(name, series),
+            "values": small_case_values(series),
         }
 
     runs = [[0, 0, 1, 1, 1, 1, 0, 0, 0], [1, 0, 0, 1, 0, 0, 1, 0, 0]]
