@@ -11,9 +11,10 @@ from entrobot import RobotEnv, RobotVectorEnv
 
 
 def test_check_env():
-    check_env(RobotEnv(), skip_render_check=False)
-    check_env(RobotEnv(render_mode="rgb_array"))
-    check_env(RobotEnv(render_mode="ansi"))
+    # Made through gym.make, the env has a spec, so check_env also re-makes and renders every
+    # declared render mode (on a bare RobotEnv() it can only warn that it cannot).
+    for mode in (None, "rgb_array", "ansi"):
+        check_env(gym.make("entrobot/Robot-v0", render_mode=mode).unwrapped)
 
 
 def test_spaces_and_make():

@@ -179,9 +179,12 @@ impl ExperimentConfig {
     /// back to the same value.
     pub fn to_commented_toml(&self) -> String {
         let w = &self.world;
-        let opt = |key: &str, v: Option<f64>, what: &str| match v {
+        let opt = |key: &str, v: Option<f64>, centre: f64| match v {
             Some(v) => format!("{key} = {}\n", fmt_f64(v)),
-            None => format!("# {key} = {}          # unset: {what}\n", fmt_f64(0.0)),
+            None => format!(
+                "# {key} = {}    # unset: centre of the arena\n",
+                fmt_f64(centre)
+            ),
         };
         let stop = kebab(&w.forward_stop);
         let mut s = String::new();
@@ -226,8 +229,8 @@ policies = \"{ep}\"       # evaluate every policy of the \"history\", or the one
             fn_ = fmt_f64(w.forward_noise_max),
             tn = fmt_f64(w.turn_noise_max),
             si = fmt_f64(w.sensor_inset),
-            sx = opt("start_x", w.start_x, "centre of the arena"),
-            sy = opt("start_y", w.start_y, "centre of the arena"),
+            sx = opt("start_x", w.start_x, w.start_pose().x),
+            sy = opt("start_y", w.start_y, w.start_pose().y),
             sh = fmt_f64(w.start_heading),
             lm = self.learning.moves,
             el = self.learning.episode_length,
