@@ -296,7 +296,7 @@ def offenders():
                 continue
             edges = import_graph(load_crate(root))
             for comp in cycles(edges):
-                names = [rel(f) for f in comp]
+                names = sorted(rel(f) for f in comp)
                 detail = "; ".join(
                     f"{rel(a)} -> " + ", ".join(rel(b) for b in sorted(edges[a]) if b in comp) for a in comp
                 )
