@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use entrobot_sim::learner::DEFAULT_EPSILON;
+use entrobot_sim::DEFAULT_EPSILON;
 use entrobot_sim::{Explorer, LearnerKind, LearnerParams, LearningParams, ParamError, WorldParams};
 use serde::{Deserialize, Serialize};
 

@@ -1,7 +1,7 @@
 //! The JSON documents of `entrobot learn --json` and `entrobot evaluate --json`, built once
 //! here so that the CLI and the Python package give the same shapes.
 
-use entrobot_sim::{Policy, PolicyHistory, SensorState, learner::LearningTrial};
+use entrobot_sim::{LearningTrial, Policy, PolicyHistory, SensorState};
 use serde_json::{Map, Value, json};
 
 use crate::config::ExperimentConfig;

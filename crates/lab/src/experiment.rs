@@ -5,8 +5,8 @@
 use std::time::Instant;
 
 use entrobot_sim::{
-    AnyLearner, Environment, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld, RolloutStep,
-    SensorState, StreamKind, StreamPath, learner::LearningTrial, rollout, stream, stream_seed,
+    AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
+    RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
 };
 use rayon::prelude::*;
 

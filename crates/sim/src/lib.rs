@@ -1,10 +1,23 @@
 //! # entrobot-sim
 //!
 //! The simulator of entrobot: a square robot with four floor sensors in a white rectangular
-//! arena with a dark border (`RobotWorld`), the paper's on-policy Monte Carlo learner
-//! (`PaperLearner`), the learning trial that produces a `PolicyHistory`, and frozen-policy
-//! rollouts. Every number follows `SPEC.md` of the project; every modelling **Choice** there is
-//! a field of [`WorldParams`] or [`LearnerParams`] with the paper's reading as default.
+//! arena with a dark border ([`RobotWorld`]), the paper's on-policy Monte Carlo learner
+//! ([`PaperLearner`]) and four others, the learning trial that produces a [`PolicyHistory`],
+//! and frozen-policy rollouts. Every number follows `SPEC.md` of the project; every modelling
+//! **Choice** there is a field of [`WorldParams`] or [`LearnerParams`] with the paper's reading
+//! as default.
+//!
+//! ## Modules
+//!
+//! | module | role |
+//! |---|---|
+//! | [`world`] | the robot world of SPEC §2–4: arena, pose, sensors, actions with noise, rewards |
+//! | [`robot`] | the five [`Action`]s and the 16 [`SensorState`]s |
+//! | [`env`] | the [`Environment`] trait (Gymnasium-style `reset`/`step`) learners drive |
+//! | [`policy`] | [`Policy`]: one action or RAND per state, and its text form |
+//! | [`learn`] | the learners, their parameters and exploration, the learning trial and its history |
+//! | [`rollout`] | frozen-policy runs, one move at a time ([`rollout()`]): the scalar kernel |
+//! | [`seeding`] | the named random streams ([`Stream`], [`stream_seed`]) |
 //!
 //! What this crate is **not**: it computes no entropy and writes no files. The lab crate joins
 //! the simulator to the information-theory toolkit and to the outputs.
@@ -21,12 +34,10 @@
 //! ## Units
 //!
 //! Lengths in cm, angles in radians (counter-clockwise from +x), rewards in points.
-#![deny(missing_docs)]
 
 pub mod body;
 pub mod env;
-pub mod learner;
-pub mod learners;
+pub mod learn;
 pub mod policy;
 pub mod robot;
 pub mod rollout;
@@ -35,12 +46,12 @@ pub mod world;
 
 pub use body::body_corners;
 pub use env::{Environment, Step};
-pub use learner::{
-    ExplorationKind, Explorer, Learner, LearnerKind, LearnerParams, LearningParams, LearningStep,
-    LearningTrial, PaperLearner, PolicyHistory, PolicyRecord, Returns, UpdateRule, ValueEstimate,
-    Visits, drive_learning_trial, greedy_of, run_learning_trial,
+pub use learn::{
+    AnyLearner, DEFAULT_EPSILON, DEFAULT_GAMMA, DEFAULT_TD_ALPHA, ExplorationKind, Explorer,
+    Learner, LearnerKind, LearnerParams, LearningParams, LearningStep, LearningTrial,
+    MonteCarloLearner, PaperLearner, PolicyHistory, PolicyRecord, Returns, TdLearner, TdTarget,
+    UpdateRule, ValueEstimate, Visits, drive_learning_trial, greedy_of, run_learning_trial,
 };
-pub use learners::{AnyLearner, MonteCarloLearner, TdLearner, TdTarget};
 pub use policy::{ParsePolicyError, Policy};
 pub use robot::{Action, SensorState};
 pub use rollout::{RolloutStep, rollout};

@@ -27,6 +27,22 @@ pub struct RolloutStep<I> {
 ///
 /// This is the hot loop of every evaluation: it allocates nothing and is statically
 /// dispatched; `on_step` inlines.
+///
+/// ```
+/// use entrobot_sim::{Policy, RobotWorld, WorldParams, rollout, stream, stream_seed};
+/// use entrobot_sim::{StreamKind, StreamPath};
+///
+/// let path = StreamPath::Evaluation { trial: 0, policy: 0, run: 0 };
+/// let mut world = RobotWorld::new(&WorldParams::default())?;
+/// let mut agent = stream(1, StreamKind::Agent, path);
+/// let policy = Policy::parse_robot("0=F,1=R,2=L,3=A")?; // other states RAND
+/// let mut total = 0.0;
+/// rollout(&mut world, &policy, stream_seed(1, StreamKind::World, path), &mut agent, 200, |s| {
+///     total += s.reward
+/// });
+/// assert!(total > 0.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 #[inline]
 pub fn rollout<E: Environment>(
     env: &mut E,

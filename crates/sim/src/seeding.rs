@@ -60,6 +60,15 @@ const fn splitmix64(mut z: u64) -> u64 {
 }
 
 /// The 64-bit seed of the stream `kind` of `path` under `master` seed.
+///
+/// ```
+/// use entrobot_sim::{StreamKind, StreamPath, stream_seed};
+///
+/// let path = StreamPath::Learning { trial: 0 };
+/// let world = stream_seed(7, StreamKind::World, path);
+/// assert_eq!(world, stream_seed(7, StreamKind::World, path)); // a pure function
+/// assert_ne!(world, stream_seed(7, StreamKind::Agent, path)); // one stream per purpose
+/// ```
 pub fn stream_seed(master: u64, kind: StreamKind, path: StreamPath) -> u64 {
     let kind_tag = match kind {
         StreamKind::World => 0x0057_4F52_4C44, // "WORLD"

@@ -278,6 +278,19 @@ fn small_sin_cos(e: f64) -> (f64, f64) {
 ///
 /// The heading is kept as its cosine and sine, rotated by each turn, so a step needs no
 /// trigonometric call of the whole heading. The sensor state is computed once per step.
+///
+/// ```
+/// use entrobot_sim::{Action, Environment, RobotWorld, WorldParams};
+///
+/// let mut world = RobotWorld::new(&WorldParams::default())?;
+/// world.reset(42); // the start pose (arena centre, heading +x) and a fresh noise stream
+/// let step = world.step_action(Action::F); // drive to the +x edge (100 cm arena)
+/// assert!(world.pose().x > 93.9 && world.pose().x < 96.0); // centre 6 cm inside, ± noise
+/// assert!(step.reward > 4.4); // 0.1 point per cm travelled
+/// assert!(world.sensor_state().front_active()); // both front sensors past the edge
+/// assert_eq!(world.step_action(Action::F).reward, 0.0); // blocked
+/// # Ok::<(), entrobot_sim::ParamError>(())
+/// ```
 #[derive(Debug, Clone)]
 pub struct RobotWorld {
     params: WorldParams,
