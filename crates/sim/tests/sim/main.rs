@@ -1,7 +1,9 @@
 //! Integration tests of the simulator: exact geometry with noise off, noise bounds,
-//! the learner and its policy history, and value stability.
+//! the learner and its policy history, value stability, and the lane kernel against the
+//! scalar one.
 
 mod geometry;
+mod lanes;
 mod learner;
 mod learners;
 mod noise;

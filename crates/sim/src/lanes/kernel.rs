@@ -1,0 +1,370 @@
+//! One move of [`LANES`] frozen-policy runs, written lane by lane over fixed-size arrays with
+//! every branch of the scalar step replaced by a select, so that the compiler turns each loop
+//! over the lanes into vector instructions of whatever width the calling function enables
+//! (see `super::dispatch`).
+//!
+//! Each lane performs exactly the operations of the scalar kernel ([`RobotWorld::step_action`]
+//! on x86-64 and [`crate::rollout()`]), in the same order: Rust never contracts `a * b + c` into
+//! a fused multiply-add, so vector and scalar arithmetic round alike. Where the scalar code
+//! takes the maximum or minimum of the two front sensors with SSE2 `maxpd`/`minpd`, the lanes
+//! use the same `a > b ? a : b` select; where it calls `f64::min`, so do the lanes.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use super::LANES;
+use crate::world::{ABOUT_FACE_REWARD, POINTS_PER_CM, QUARTER_TURN_REWARD, small_sin_cos};
+
+/// The policy table entry of a RAND state.
+pub(super) const RAND: u64 = 5;
+
+/// `2^-53`: the scale of `rand`'s `f64` draws (53 random bits).
+const UNIT: f64 = 1.0 / (1u64 << 53) as f64;
+
+/// The constants of one world, as the scalar [`crate::RobotWorld`] keeps them.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Consts {
+    pub width: f64,
+    pub height: f64,
+    pub reach_x_max: f64,
+    pub reach_y_max: f64,
+    pub reach_min: f64,
+    pub offset: f64,
+    pub max_forward: f64,
+    pub forward_noise: f64,
+    pub turn_noise: f64,
+}
+
+/// The state of [`LANES`] runs, one array per quantity (structure of arrays).
+#[derive(Debug, Clone)]
+pub(super) struct Lanes {
+    pub x: [f64; LANES],
+    pub y: [f64; LANES],
+    pub heading: [f64; LANES],
+    pub cos: [f64; LANES],
+    pub sin: [f64; LANES],
+    /// The sensor state, `0..16`.
+    pub state: [u64; LANES],
+    /// Lane `i`'s policy at `16 i + state`: an action index, or [`RAND`].
+    pub table: [u64; LANES * 16],
+    /// The four words of each lane's world (motion noise) and agent (RAND) Xoshiro256++.
+    pub world: [[u64; LANES]; 4],
+    pub agent: [[u64; LANES]; 4],
+    /// The action and reward of the last move.
+    pub action: [u64; LANES],
+    pub reward: [f64; LANES],
+}
+
+/// One Xoshiro256++ step of the generator `s` (the algorithm of `rand_xoshiro`): the output
+/// and the next state.
+#[inline(always)]
+fn xoshiro(s: [u64; 4]) -> (u64, [u64; 4]) {
+    let out = s[0].wrapping_add(s[3]).rotate_left(23).wrapping_add(s[0]);
+    let t = s[1] << 17;
+    let mut n = s;
+    n[2] ^= n[0];
+    n[3] ^= n[1];
+    n[1] ^= n[2];
+    n[0] ^= n[3];
+    n[2] ^= t;
+    n[3] = n[3].rotate_left(45);
+    (out, n)
+}
+
+#[inline(always)]
+fn lane(g: &[[u64; LANES]; 4], i: usize) -> [u64; 4] {
+    [g[0][i], g[1][i], g[2][i], g[3][i]]
+}
+
+#[inline(always)]
+fn set_lane(g: &mut [[u64; LANES]; 4], i: usize, keep: bool, new: [u64; 4]) {
+    for w in 0..4 {
+        g[w][i] = if keep { new[w] } else { g[w][i] };
+    }
+}
+
+/// `rand`'s `random_range(0..5)` on a `usize` (a `u32` draw, the upper half of the 64-bit
+/// output, widened by 5; a second draw when the low half falls in the biased zone): the
+/// first step, and whether the lane needs the second draw.
+#[inline(always)]
+fn range5(out: u64) -> (u64, bool, u64) {
+    let prod = (out >> 32) * 5;
+    let lo = prod & 0xFFFF_FFFF;
+    (prod >> 32, lo > (5u32.wrapping_neg() as u64), lo)
+}
+
+/// Picks every lane's action: its policy's, or a RAND draw from its agent stream.
+#[inline(always)]
+pub(super) fn choose(l: &mut Lanes) {
+    // The lookup alone (a gather), so that the loop after it is free to vectorise.
+    let mut entry = [0u64; LANES];
+    for (i, e) in entry.iter_mut().enumerate() {
+        *e = l.table[i * 16 + (l.state[i] & 15) as usize];
+    }
+    let mut second = [0u64; LANES];
+    let mut low = [0u64; LANES];
+    for i in 0..LANES {
+        let rand = entry[i] == RAND;
+        let (out, next) = xoshiro(lane(&l.agent, i));
+        let (drawn, biased, lo) = range5(out);
+        set_lane(&mut l.agent, i, rand, next);
+        l.action[i] = if rand { drawn } else { entry[i] };
+        second[i] = (rand & biased) as u64;
+        low[i] = lo;
+    }
+    // Probability 4·2⁻³² per RAND move: the second draw of `rand`'s widening method, lane by
+    // lane.
+    if second.iter().fold(0, |a, &b| a | b) != 0 {
+        for i in (0..LANES).filter(|&i| second[i] != 0) {
+            let (out, next) = xoshiro(lane(&l.agent, i));
+            set_lane(&mut l.agent, i, true, next);
+            let hi = ((out >> 32) * 5) >> 32;
+            l.action[i] += (low[i] + hi > 0xFFFF_FFFF) as u64;
+        }
+    }
+}
+
+/// The sensor state at a pose, as `RobotWorld::read_sensors_sse2` computes it.
+#[inline(always)]
+fn sensors(k: &Consts, x: f64, y: f64, c: f64, s: f64) -> u64 {
+    let (p, q) = (k.offset * (c - s), k.offset * (c + s));
+    let dark =
+        |px: f64, py: f64| ((px < 0.0) | (px > k.width) | (py < 0.0) | (py > k.height)) as u64;
+    dark(x + p, y + q)
+        | dark(x + q, y + -p) << 1
+        | dark(x - q, y + p) << 2
+        | dark(x - p, y + -q) << 3
+}
+
+/// Recomputes every lane's sensor state from its pose (after a reset).
+#[inline(always)]
+pub(super) fn read_all(k: &Consts, l: &mut Lanes) {
+    for i in 0..LANES {
+        l.state[i] = sensors(k, l.x[i], l.y[i], l.cos[i], l.sin[i]);
+    }
+}
+
+/// Distance along `(c, s)` after which `(px, py)` leaves the reachable rectangle:
+/// `RobotWorld::exit_distance`.
+#[inline(always)]
+fn exit_distance(k: &Consts, c: f64, s: f64, px: f64, py: f64) -> f64 {
+    let tx = if c > 0.0 {
+        (k.reach_x_max - px) / c
+    } else if c < 0.0 {
+        (k.reach_min - px) / c
+    } else {
+        f64::INFINITY
+    };
+    let ty = if s > 0.0 {
+        (k.reach_y_max - py) / s
+    } else if s < 0.0 {
+        (k.reach_min - py) / s
+    } else {
+        f64::INFINITY
+    };
+    tx.min(ty)
+}
+
+/// `RobotWorld::first_exit_sse2` of one lane: the same subtractions, selects and divisions.
+#[inline(always)]
+fn first_exit(k: &Consts, c: f64, s: f64, fl: (f64, f64), fr: (f64, f64)) -> f64 {
+    // _mm_max_pd(fl, fr) and _mm_min_pd(fl, fr) lane by lane.
+    let max_x = if fl.0 > fr.0 { fl.0 } else { fr.0 };
+    let max_y = if fl.1 > fr.1 { fl.1 } else { fr.1 };
+    let min_x = if fl.0 < fr.0 { fl.0 } else { fr.0 };
+    let min_y = if fl.1 < fr.1 { fl.1 } else { fr.1 };
+    let num_x = if c > 0.0 {
+        k.reach_x_max - max_x
+    } else {
+        k.reach_min - min_x
+    };
+    let num_y = if s > 0.0 {
+        k.reach_y_max - max_y
+    } else {
+        k.reach_min - min_y
+    };
+    let tx = if c == 0.0 { f64::INFINITY } else { num_x / c };
+    let ty = if s == 0.0 { f64::INFINITY } else { num_y / s };
+    tx.min(ty)
+}
+
+/// The first half of every lane's move: draws its world value when the move needs one
+/// (an unblocked forward move or a turn), and the turn noise angle `e`.
+#[inline(always)]
+pub(super) fn draw(k: &Consts, l: &mut Lanes, u: &mut [f64; LANES], e: &mut [f64; LANES]) {
+    for i in 0..LANES {
+        let a = l.action[i];
+        let forward = (a == 0) & (l.state[i] & 3 == 0);
+        let turn = a.wrapping_sub(1) < 3;
+        let (out, next) = xoshiro(lane(&l.world, i));
+        set_lane(&mut l.world, i, forward | turn, next);
+        u[i] = (out >> 11) as f64 * UNIT;
+        e[i] = k.turn_noise * (2.0 * u[i] - 1.0);
+    }
+}
+
+/// `(sin e, cos e)` of every lane by the scalar kernel's series (`series`) or by libm, as the
+/// scalar kernel chooses for this world.
+#[inline(always)]
+pub(super) fn sin_cos(
+    series: bool,
+    e: &[f64; LANES],
+    sin_e: &mut [f64; LANES],
+    cos_e: &mut [f64; LANES],
+) {
+    if series {
+        for i in 0..LANES {
+            (sin_e[i], cos_e[i]) = small_sin_cos(e[i]);
+        }
+    } else {
+        for i in 0..LANES {
+            (sin_e[i], cos_e[i]) = e[i].sin_cos();
+        }
+    }
+}
+
+/// The second half of every lane's move: the new pose, sensor state and reward
+/// (`RobotWorld::step_action`, branches as selects). `both` is `ForwardStop::Both`.
+#[inline(always)]
+pub(super) fn apply(
+    k: &Consts,
+    both: bool,
+    l: &mut Lanes,
+    u: &[f64; LANES],
+    e: &[f64; LANES],
+    sin_e: &[f64; LANES],
+    cos_e: &[f64; LANES],
+) {
+    for i in 0..LANES {
+        let a = l.action[i];
+        let front = l.state[i] & 3 != 0;
+        let forward = (a == 0) & !front;
+        let turn = a.wrapping_sub(1) < 3;
+        let (x, y, c, s, h) = (l.x[i], l.y[i], l.cos[i], l.sin[i], l.heading[i]);
+
+        // Forward: `forward_distance`, then the overshoot.
+        let (p, q) = (k.offset * (c - s), k.offset * (c + s));
+        let (fl, fr) = ((x + p, y + q), (x + q, y - p));
+        let edge = if both {
+            exit_distance(k, c, s, fl.0, fl.1).max(exit_distance(k, c, s, fr.0, fr.1))
+        } else {
+            first_exit(k, c, s, fl, fr)
+        };
+        let d = k.max_forward.min(edge) + k.forward_noise * u[i];
+        let (fx, fy) = (x + d * c, y + d * s);
+
+        // Turns L, R, A: the table `TURNS` of the scalar kernel, selected by action.
+        let (l_turn, r_turn) = (a == 1, a == 2);
+        let cos_from0 = if l_turn {
+            -1.0
+        } else if r_turn {
+            1.0
+        } else {
+            0.0
+        };
+        let cos_from1 = if l_turn | r_turn { 0.0 } else { -1.0 };
+        let sin_from0 = if l_turn | r_turn { 0.0 } else { -1.0 };
+        let sin_from1 = if l_turn {
+            1.0
+        } else if r_turn {
+            -1.0
+        } else {
+            0.0
+        };
+        let base = if l_turn {
+            FRAC_PI_2
+        } else if r_turn {
+            -FRAC_PI_2
+        } else {
+            PI
+        };
+        let turn_reward = if l_turn | r_turn {
+            QUARTER_TURN_REWARD
+        } else {
+            ABOUT_FACE_REWARD
+        };
+        let ct = cos_from0 * sin_e[i] + cos_from1 * cos_e[i];
+        let st = sin_from0 * sin_e[i] + sin_from1 * cos_e[i];
+        let tc = c * ct - s * st;
+        let ts = s * ct + c * st;
+        let th = h + base + e[i];
+        let th = th - TAU * ((th >= TAU) as u8 as f64) + TAU * ((th < 0.0) as u8 as f64);
+
+        let (nx, ny) = (if forward { fx } else { x }, if forward { fy } else { y });
+        let (nc, ns) = (if turn { tc } else { c }, if turn { ts } else { s });
+        l.x[i] = nx;
+        l.y[i] = ny;
+        l.cos[i] = nc;
+        l.sin[i] = ns;
+        l.heading[i] = if turn { th } else { h };
+        // A move that changes nothing reads the same state again.
+        let next = sensors(k, nx, ny, nc, ns);
+        l.state[i] = next;
+        let cleared = front & (next & 3 == 0);
+        l.reward[i] = if forward {
+            d * POINTS_PER_CM
+        } else if turn & cleared {
+            turn_reward
+        } else {
+            0.0
+        };
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rand::RngExt;
+    use rand_xoshiro::rand_core::SeedableRng;
+
+    use super::*;
+    use crate::seeding::Stream;
+
+    /// The second draw of `rand`'s `random_range(0..5)` (4 in 2³² RAND moves, too rare for
+    /// the property test to meet): generator states whose next output lands in the biased
+    /// zone, built by inverting the output function, then compared with `rand` itself.
+    #[test]
+    fn rare_second_range_draw_equals_rand() {
+        // 5 · 858993459 = 2³² − 1: the low half of the product is in the biased zone.
+        let hi_half: u64 = 858_993_459;
+        let mut seeds = Stream::seed_from_u64(9);
+        let mut second_draws = 0;
+        for case in 0..64u64 {
+            let out = hi_half << 32 | (seeds.random::<u64>() & 0xFFFF_FFFF);
+            let s0 = 1 + case;
+            // out = rotl(s0 + s3, 23) + s0.
+            let s3 = out.wrapping_sub(s0).rotate_right(23).wrapping_sub(s0);
+            let words = [s0, seeds.random::<u64>(), seeds.random::<u64>(), s3];
+            let mut bytes = [0u8; 32];
+            for (w, word) in words.iter().enumerate() {
+                bytes[8 * w..8 * w + 8].copy_from_slice(&word.to_le_bytes());
+            }
+            let mut scalar = Stream::from_seed(bytes);
+            let want: usize = scalar.random_range(0..5);
+            let after = scalar.random::<u64>();
+
+            let mut l = Lanes {
+                x: [0.0; LANES],
+                y: [0.0; LANES],
+                heading: [0.0; LANES],
+                cos: [1.0; LANES],
+                sin: [0.0; LANES],
+                state: [0; LANES],
+                table: [RAND; LANES * 16],
+                world: [[1; LANES]; 4],
+                agent: [[1; LANES]; 4],
+                action: [0; LANES],
+                reward: [0.0; LANES],
+            };
+            let lane = (case as usize) % LANES;
+            for (w, &word) in words.iter().enumerate() {
+                l.agent[w][lane] = word;
+            }
+            let (_, biased, _) = range5(xoshiro(words).0);
+            second_draws += biased as u32;
+            choose(&mut l);
+            assert_eq!(l.action[lane], want as u64, "case {case}");
+            // The lane's stream is where rand's is: the next output agrees.
+            assert_eq!(xoshiro(super::lane(&l.agent, lane)).0, after, "case {case}");
+        }
+        assert_eq!(second_draws, 64);
+    }
+}

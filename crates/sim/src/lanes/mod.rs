@@ -1,0 +1,355 @@
+//! Frozen-policy runs stepped [`LANES`] at a time: the evaluation kernel.
+//!
+//! The runs of an evaluation are independent and identical in shape, so the kernel keeps
+//! [`LANES`] of them side by side (structure of arrays: poses, cosines and sines, sensor
+//! states, both random streams of each run) and moves them all at once, branches replaced by
+//! selects, the action looked up per lane in that lane's own policy table. Every lane draws
+//! from its own two Xoshiro256++ streams exactly the values [`crate::rollout()`] draws for that
+//! run, and computes with the same operations in the same order, so each lane's moves are
+//! bit for bit those of the scalar kernel (a property test compares every move of random
+//! configurations and policies). The scalar kernel stays the oracle and the fallback.
+//!
+//! The lane loops are compiled three times, for AVX-512, for AVX2 and for the baseline
+//! instruction set, and [`Isa::detect`] picks the widest the CPU has at run time.
+//!
+//! ```
+//! use entrobot_sim::lanes::{LaneRun, rollout_lanes};
+//! use entrobot_sim::{Policy, RobotWorld, WorldParams};
+//!
+//! let world = RobotWorld::new(&WorldParams::default())?;
+//! let random = Policy::random(16);
+//! // 20 runs of the all-RAND policy, 200 moves each, seeds of your choosing.
+//! let runs: Vec<LaneRun> = (0..20)
+//!     .map(|i| LaneRun { policy: &random, world_seed: i, agent_seed: 1000 + i })
+//!     .collect();
+//! let mut totals = vec![0.0; runs.len()];
+//! rollout_lanes(&world, &runs, 200, |first, moves| {
+//!     for (lane, total) in totals[first..first + moves.count].iter_mut().enumerate() {
+//!         *total += moves.rewards[lane];
+//!     }
+//! });
+//! assert!(totals.iter().all(|&t| t > 0.0));
+//! # Ok::<(), entrobot_sim::ParamError>(())
+//! ```
+
+mod kernel;
+
+/// The kernel's world constants, for `RobotWorld::lane_consts`.
+pub(crate) mod kernel_consts {
+    pub(crate) use super::kernel::Consts;
+}
+
+use kernel::{Consts, Lanes, RAND};
+use rand_xoshiro::rand_core::SeedableRng;
+
+use crate::policy::Policy;
+use crate::robot::SensorState;
+use crate::seeding::Stream;
+use crate::world::{ForwardStop, RobotWorld};
+
+/// How many runs the kernel steps together: two AVX-512 or four AVX2 registers of `f64`,
+/// enough independent work to hide each run's serial dependency through its pose.
+pub const LANES: usize = 16;
+
+/// One run for [`rollout_lanes`]: its policy and the seeds of its two streams (as
+/// [`crate::rollout()`] takes them: `world_seed` reseeds the world, `agent_seed` seeds the
+/// RAND draws, see [`crate::stream_seed`]).
+#[derive(Debug, Clone, Copy)]
+pub struct LaneRun<'a> {
+    /// The frozen policy (over the robot's 16 states).
+    pub policy: &'a Policy,
+    /// The seed of the world stream (motion noise).
+    pub world_seed: u64,
+    /// The seed of the agent stream (RAND draws).
+    pub agent_seed: u64,
+}
+
+/// One move of a batch of runs, as the recorder sees it. Lane `i` is run `first + i` of the
+/// runs given; lanes from `count` on are padding and must be ignored.
+#[derive(Debug)]
+pub struct LaneMoves<'a> {
+    /// Move number, from 0.
+    pub t: u64,
+    /// Lanes in use.
+    pub count: usize,
+    /// State before the move, per lane (`0..16`).
+    pub states: &'a [u64; LANES],
+    /// Action taken, per lane (`0..5`, [`crate::Action`] order).
+    pub actions: &'a [u64; LANES],
+    /// Reward of the move (points).
+    pub rewards: &'a [f64; LANES],
+    /// Pose before the move: centre x (cm).
+    pub x: &'a [f64; LANES],
+    /// Pose before the move: centre y (cm).
+    pub y: &'a [f64; LANES],
+    /// Pose before the move: heading (radians, in `[0, 2π)`).
+    pub heading: &'a [f64; LANES],
+}
+
+/// The instruction set the lane loops run on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Isa {
+    /// AVX-512 (F, DQ, VL, BW): eight `f64` per register.
+    Avx512,
+    /// AVX2: four `f64` per register.
+    Avx2,
+    /// The target's baseline (SSE2 on x86-64): two `f64` per register, or scalar.
+    Baseline,
+}
+
+impl Isa {
+    /// The widest instruction set this CPU has.
+    pub fn detect() -> Isa {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512dq")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+                && std::arch::is_x86_feature_detected!("avx512bw")
+            {
+                return Isa::Avx512;
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                return Isa::Avx2;
+            }
+        }
+        Isa::Baseline
+    }
+
+    /// Whether this CPU can run `self`.
+    pub fn available(self) -> bool {
+        match self {
+            Isa::Baseline => true,
+            Isa::Avx2 => matches!(Isa::detect(), Isa::Avx2 | Isa::Avx512),
+            Isa::Avx512 => Isa::detect() == Isa::Avx512,
+        }
+    }
+
+    /// Its name: `avx512`, `avx2` or `baseline`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Isa::Avx512 => "avx512",
+            Isa::Avx2 => "avx2",
+            Isa::Baseline => "baseline",
+        }
+    }
+}
+
+/// Runs every run of `runs` frozen for `moves` moves in `world`'s configuration (each from
+/// the start pose), [`LANES`] at a time on the widest instruction set of this CPU; after
+/// each move of each batch calls `record(first, moves)` with the index in `runs` of the
+/// batch's first run. `world` itself is not changed.
+///
+/// Every lane's moves are those [`crate::rollout()`] makes for the same run, bit for bit.
+///
+/// # Panics
+///
+/// If a policy is not over the robot's 16 states.
+pub fn rollout_lanes(
+    world: &RobotWorld,
+    runs: &[LaneRun<'_>],
+    moves: u64,
+    record: impl FnMut(usize, &LaneMoves<'_>),
+) {
+    rollout_lanes_on(Isa::detect(), world, runs, moves, record)
+}
+
+/// [`rollout_lanes`] on instruction set `isa` (for tests and benchmarks).
+///
+/// # Panics
+///
+/// If this CPU lacks `isa` ([`Isa::available`]), or a policy is not over 16 states.
+pub fn rollout_lanes_on(
+    isa: Isa,
+    world: &RobotWorld,
+    runs: &[LaneRun<'_>],
+    moves: u64,
+    mut record: impl FnMut(usize, &LaneMoves<'_>),
+) {
+    assert!(isa.available(), "this CPU lacks {}", isa.name());
+    let consts = world.lane_consts();
+    let series = world.uses_series();
+    let both = world.params().forward_stop == ForwardStop::Both;
+    let mut start = world.clone();
+    start.set_pose(world.params().start_pose());
+    let mut lanes = Box::new(Lanes {
+        x: [start.pose().x; LANES],
+        y: [start.pose().y; LANES],
+        heading: [start.pose().heading; LANES],
+        cos: [start.cos_sin().0; LANES],
+        sin: [start.cos_sin().1; LANES],
+        state: [0; LANES],
+        table: [RAND; LANES * 16],
+        world: [[0; LANES]; 4],
+        agent: [[0; LANES]; 4],
+        action: [0; LANES],
+        reward: [0.0; LANES],
+    });
+    let fresh = lanes.clone();
+    for (b, batch) in runs.chunks(LANES).enumerate() {
+        lanes.clone_from(&fresh);
+        for i in 0..LANES {
+            // Padding lanes repeat the batch's first run; their moves are not reported.
+            let run = batch.get(i).unwrap_or(&batch[0]);
+            assert_eq!(
+                run.policy.n_states(),
+                SensorState::COUNT,
+                "a robot policy has 16 states"
+            );
+            for s in 0..SensorState::COUNT {
+                lanes.table[i * 16 + s] = run.policy.get(s).map_or(RAND, |a| a as u64);
+            }
+            for (w, word) in words(run.world_seed).into_iter().enumerate() {
+                lanes.world[w][i] = word;
+            }
+            for (w, word) in words(run.agent_seed).into_iter().enumerate() {
+                lanes.agent[w][i] = word;
+            }
+        }
+        let first = b * LANES;
+        let count = batch.len();
+        dispatch(
+            isa,
+            &consts,
+            series,
+            both,
+            &mut lanes,
+            moves,
+            &mut |t, l| {
+                record(first, &l.moves(t, count));
+            },
+        );
+    }
+}
+
+/// The four state words of the stream seeded by `seed`, as `rand_xoshiro` seeds it.
+fn words(seed: u64) -> [u64; 4] {
+    let bytes = Stream::seed_from_u64(seed).state();
+    std::array::from_fn(|w| u64::from_le_bytes(bytes[8 * w..8 * w + 8].try_into().unwrap()))
+}
+
+/// The pose before the move, kept while a move is made.
+struct Before {
+    state: [u64; LANES],
+    x: [f64; LANES],
+    y: [f64; LANES],
+    heading: [f64; LANES],
+}
+
+struct Step<'a> {
+    before: &'a Before,
+    lanes: &'a Lanes,
+}
+
+impl Step<'_> {
+    #[inline(always)]
+    fn moves(&self, t: u64, count: usize) -> LaneMoves<'_> {
+        LaneMoves {
+            t,
+            count,
+            states: &self.before.state,
+            actions: &self.lanes.action,
+            rewards: &self.lanes.reward,
+            x: &self.before.x,
+            y: &self.before.y,
+            heading: &self.before.heading,
+        }
+    }
+}
+
+/// Every move of one batch, the lane loops inlined into the caller's instruction set.
+#[inline(always)]
+fn run_batch(
+    k: &Consts,
+    series: bool,
+    both: bool,
+    l: &mut Lanes,
+    moves: u64,
+    record: &mut dyn FnMut(u64, &Step<'_>),
+) {
+    kernel::read_all(k, l);
+    let (mut u, mut e, mut sin_e, mut cos_e) =
+        ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    for t in 0..moves {
+        let before = Before {
+            state: l.state,
+            x: l.x,
+            y: l.y,
+            heading: l.heading,
+        };
+        kernel::choose(l);
+        kernel::draw(k, l, &mut u, &mut e);
+        kernel::sin_cos(series, &e, &mut sin_e, &mut cos_e);
+        kernel::apply(k, both, l, &u, &e, &sin_e, &cos_e);
+        record(
+            t,
+            &Step {
+                before: &before,
+                lanes: l,
+            },
+        );
+    }
+}
+
+/// [`run_batch`] compiled for `isa`, with `series` and `both` as constants.
+fn dispatch(
+    isa: Isa,
+    k: &Consts,
+    series: bool,
+    both: bool,
+    l: &mut Lanes,
+    moves: u64,
+    record: &mut dyn FnMut(u64, &Step<'_>),
+) {
+    macro_rules! by_flags {
+        ($f:ident) => {
+            match (series, both) {
+                (true, false) => $f::<true, false>(k, l, moves, record),
+                (true, true) => $f::<true, true>(k, l, moves, record),
+                (false, false) => $f::<false, false>(k, l, moves, record),
+                (false, true) => $f::<false, true>(k, l, moves, record),
+            }
+        };
+    }
+    match isa {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `rollout_lanes_on` asserted that this CPU has AVX-512 F, DQ, VL and BW
+        // (`Isa::available`), the features `avx512` is compiled for.
+        Isa::Avx512 => unsafe { by_flags!(avx512) },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: `rollout_lanes_on` asserted that this CPU has AVX2.
+        Isa::Avx2 => unsafe { by_flags!(avx2) },
+        _ => by_flags!(baseline),
+    }
+}
+
+fn baseline<const SERIES: bool, const BOTH: bool>(
+    k: &Consts,
+    l: &mut Lanes,
+    moves: u64,
+    record: &mut dyn FnMut(u64, &Step<'_>),
+) {
+    run_batch(k, SERIES, BOTH, l, moves, record)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn avx2<const SERIES: bool, const BOTH: bool>(
+    k: &Consts,
+    l: &mut Lanes,
+    moves: u64,
+    record: &mut dyn FnMut(u64, &Step<'_>),
+) {
+    run_batch(k, SERIES, BOTH, l, moves, record)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw")]
+fn avx512<const SERIES: bool, const BOTH: bool>(
+    k: &Consts,
+    l: &mut Lanes,
+    moves: u64,
+    record: &mut dyn FnMut(u64, &Step<'_>),
+) {
+    run_batch(k, SERIES, BOTH, l, moves, record)
+}
