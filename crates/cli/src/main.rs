@@ -524,77 +524,34 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
     Ok(())
 }
 
-/// The median rate (moves per second) of `parts` timed calls of `part(i)`, each returning
-/// the moves it made: one slow part (another process taking the core) does not decide it.
-fn median_rate(parts: u64, mut part: impl FnMut(u64) -> u64) -> f64 {
-    let mut rates: Vec<f64> = (0..parts)
-        .map(|i| {
-            let t = Instant::now();
-            let moves = part(i);
-            moves as f64 / t.elapsed().as_secs_f64()
-        })
-        .collect();
-    rates.sort_by(f64::total_cmp);
-    rates[rates.len() / 2]
-}
-
 fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
     let config = load(&a.config, |c| a.learner.apply(c))?;
-    let learned = learning_trial(&config, 0).history.last().policy.clone();
-    let random = Policy::random(SensorState::COUNT);
-    const PARTS: u64 = 5;
-    let part = a.moves.div_ceil(PARTS);
-    let rate = |policy: &Policy| {
-        // A short warm-up, then the measurement.
-        entrobot_lab::bench::evaluation_loop(&config, policy, part / 20 + 1);
-        median_rate(PARTS, |_| {
-            entrobot_lab::bench::evaluation_loop(&config, policy, part).0
-        })
-    };
-    let random_rate = rate(&random);
-    let learned_rate = rate(&learned);
-    // Learning trials of the configured learner, each with its own streams; the warm-up
-    // uses a trial index that is not measured.
-    let trials = a.moves.div_ceil(a.learning_moves);
-    entrobot_lab::bench::learning_loop(&config, a.learning_moves / 20 + 1, trials);
-    let mut policies = 0;
-    let learning_rate = median_rate(trials, |trial| {
-        let n = entrobot_lab::bench::learning_loop(&config, a.learning_moves, trial);
-        if trial == 0 {
-            policies = n;
-        }
-        a.learning_moves
-    });
-    let ratio = learning_rate / random_rate;
+    let r = entrobot_lab::bench::measure(&config, a.moves, a.learning_moves);
+    let learning_rate = r.learning_moves_per_s;
+    let (trials, policies, learned) = (r.learning_trials, r.learning_policies, &r.learned_policy);
+    let ratio = r.learning_over_random_evaluation();
     if a.json {
-        writeln!(
-            out,
-            "{}",
-            serde_json::to_string_pretty(&json!({
-                "random_moves_per_s": random_rate,
-                "learned_moves_per_s": learned_rate,
-                "learner": config.learner.kind.name(),
-                "learning_moves_per_s": learning_rate,
-                "learning_trial_moves": a.learning_moves,
-                "learning_trials": trials,
-                "learning_over_random_evaluation": ratio,
-            }))?
-        )?;
+        writeln!(out, "{}", serde_json::to_string_pretty(&r.json())?)?;
     } else {
         writeln!(
             out,
-            "frozen-policy evaluation loop, one thread, {} moves in {PARTS} parts (median part):",
-            a.moves
+            "frozen-policy evaluation loop, one thread, {} moves in {} parts (median part):",
+            a.moves, r.parts
         )?;
         writeln!(
             out,
-            "  random policy:  {:>8.1} M moves/s",
-            random_rate / 1e6
+            "  random policy:  {:>8.1} M moves/s scalar, {:>8.1} M moves/s in lanes ({}, {:.2}x)",
+            r.scalar_random_moves_per_s / 1e6,
+            r.lanes_random_moves_per_s / 1e6,
+            r.isa.name(),
+            r.lanes_random_moves_per_s / r.scalar_random_moves_per_s,
         )?;
         writeln!(
             out,
-            "  learned policy: {:>8.1} M moves/s   ({})",
-            learned_rate / 1e6,
+            "  learned policy: {:>8.1} M moves/s scalar, {:>8.1} M moves/s in lanes ({:.2}x; {})",
+            r.scalar_learned_moves_per_s / 1e6,
+            r.lanes_learned_moves_per_s / 1e6,
+            r.lanes_learned_moves_per_s / r.scalar_learned_moves_per_s,
             learned.robot_spec()
         )?;
         writeln!(
@@ -605,7 +562,7 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
         )?;
         writeln!(
             out,
-            "                  {:>8.1} M moves/s   ({ratio:.2}x the random-policy loop; {policies} policies in trial 0)",
+            "                  {:>8.1} M moves/s   ({ratio:.2}x the random-policy lanes; {policies} policies in trial 0)",
             learning_rate / 1e6
         )?;
     }

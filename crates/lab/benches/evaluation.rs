@@ -1,11 +1,12 @@
-//! Criterion benchmarks of the frozen-policy evaluation loop and of a learning trial of
-//! 10^6 moves per learner (the loops `entrobot bench` times), and of a whole default
-//! reproduction.
+//! Criterion benchmarks of the frozen-policy evaluation loop (the scalar kernel and the lane
+//! kernel on each instruction set this CPU has) and of a learning trial of 10^6 moves per
+//! learner (the loops `entrobot bench` times), and of a whole default reproduction.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use entrobot_lab::ExperimentConfig;
-use entrobot_lab::bench::{evaluation_loop, learning_loop};
+use entrobot_lab::bench::{evaluation_loop, lanes_evaluation_loop, learning_loop};
 use entrobot_lab::experiment::{learning_trial, reproduce};
+use entrobot_sim::lanes::Isa;
 use entrobot_sim::{LearnerKind, LearnerParams, Policy};
 
 fn evaluation(c: &mut Criterion) {
@@ -20,6 +21,17 @@ fn evaluation(c: &mut Criterion) {
     g.bench_function("learned_policy", |b| {
         b.iter(|| evaluation_loop(&config, &learned, moves))
     });
+    for isa in [Isa::Avx512, Isa::Avx2, Isa::Baseline] {
+        if !isa.available() {
+            continue;
+        }
+        g.bench_function(format!("lanes_{}_random_policy", isa.name()), |b| {
+            b.iter(|| lanes_evaluation_loop(&config, isa, &Policy::random(16), moves))
+        });
+        g.bench_function(format!("lanes_{}_learned_policy", isa.name()), |b| {
+            b.iter(|| lanes_evaluation_loop(&config, isa, &learned, moves))
+        });
+    }
     g.finish();
 }
 

@@ -4,6 +4,7 @@
 
 use std::time::Instant;
 
+use entrobot_sim::lanes::{LANES, LaneRun, rollout_lanes};
 use entrobot_sim::{
     AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
     RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
@@ -195,18 +196,97 @@ pub fn evaluate_policies_with(
     policies: &[(u64, &Policy)],
     sequences: bool,
 ) -> Vec<PolicyEvaluation> {
+    evaluate_and_record(config, trial, policies, sequences, false).0
+}
+
+/// The streams of every evaluation run of `policies` (each over `config.evaluation.runs`
+/// runs), policy by policy, run by run.
+fn lane_runs<'a>(
+    config: &ExperimentConfig,
+    trial: u64,
+    policies: &[(u64, &'a Policy)],
+) -> Vec<LaneRun<'a>> {
     let runs = config.evaluation.runs;
-    let counts: Vec<RunCounts> = (0..policies.len() as u64 * runs)
-        .into_par_iter()
-        .map_init(
-            || world(config),
-            |w, i| {
-                let (number, policy) = policies[(i / runs) as usize];
-                evaluation_counts(config, w, policy, (trial, number, i % runs), sequences)
-            },
-        )
+    policies
+        .iter()
+        .flat_map(|&(number, policy)| {
+            (0..runs).map(move |run| {
+                let path = evaluation_path(config, trial, number, run);
+                LaneRun {
+                    policy,
+                    world_seed: stream_seed(config.seed, StreamKind::World, path),
+                    agent_seed: stream_seed(config.seed, StreamKind::Agent, path),
+                }
+            })
+        })
+        .collect()
+}
+
+/// [`evaluate_policies_with`], also returning every move of each policy's first run if
+/// `trajectories` (else empty trajectories). The runs go through the lane kernel
+/// ([`rollout_lanes`]), whose moves are those of [`evaluation_run`] bit for bit; batches of
+/// [`LANES`] runs are spread over the threads, and the result does not depend on their
+/// number.
+pub fn evaluate_and_record(
+    config: &ExperimentConfig,
+    trial: u64,
+    policies: &[(u64, &Policy)],
+    sequences: bool,
+    trajectories: bool,
+) -> (Vec<PolicyEvaluation>, Vec<Vec<RolloutStep<Pose>>>) {
+    let runs = config.evaluation.runs;
+    let moves = config.evaluation.moves;
+    let items = lane_runs(config, trial, policies);
+    let world = world(config);
+    let new_counts = || {
+        if sequences {
+            RunCounts::with_sequences(moves as usize)
+        } else {
+            RunCounts::default()
+        }
+    };
+    type Batch = (Vec<RunCounts>, Vec<Vec<RolloutStep<Pose>>>);
+    let batches: Vec<Batch> = items
+        .par_chunks(LANES)
+        .enumerate()
+        .map(|(b, chunk)| {
+            let mut counts: Vec<RunCounts> = (0..chunk.len()).map(|_| new_counts()).collect();
+            // The lanes that carry a policy's first run, when trajectories are recorded.
+            let first_runs: Vec<usize> = (0..chunk.len())
+                .filter(|&i| trajectories && ((b * LANES + i) as u64).is_multiple_of(runs))
+                .collect();
+            let mut paths: Vec<Vec<RolloutStep<Pose>>> = first_runs
+                .iter()
+                .map(|_| Vec::with_capacity(moves as usize))
+                .collect();
+            rollout_lanes(&world, chunk, moves, |_, m| {
+                for (i, c) in counts.iter_mut().enumerate().take(m.count) {
+                    c.push(m.states[i] as usize, m.actions[i] as usize, m.rewards[i]);
+                }
+                for (&i, path) in first_runs.iter().zip(&mut paths) {
+                    path.push(RolloutStep {
+                        t: m.t,
+                        state: m.states[i] as usize,
+                        action: m.actions[i] as usize,
+                        reward: m.rewards[i],
+                        before: Pose {
+                            x: m.x[i],
+                            y: m.y[i],
+                            heading: m.heading[i],
+                        },
+                    });
+                }
+            });
+            (counts, paths)
+        })
         .collect();
-    counts
+    let mut counts = Vec::with_capacity(items.len());
+    let mut paths = Vec::new();
+    for (c, p) in batches {
+        counts.extend(c);
+        paths.extend(p);
+    }
+    let evaluations = counts
         .chunks(runs as usize)
         .map(|chunk| {
             let mut state_counts = [0u64; SensorState::COUNT];
@@ -224,7 +304,11 @@ pub fn evaluate_policies_with(
                 state_counts,
             }
         })
-        .collect()
+        .collect();
+    if !trajectories {
+        paths = vec![Vec::new(); policies.len()];
+    }
+    (evaluations, paths)
 }
 
 /// One evaluated policy of a reproduction.
@@ -298,30 +382,17 @@ pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool)
         .iter()
         .map(|r| (r.number as u64, &r.policy))
         .collect();
-    let evaluations = evaluate_policies_with(config, trial, &inputs, trajectories);
+    let (evaluations, paths) =
+        evaluate_and_record(config, trial, &inputs, trajectories, trajectories);
     let policies: Vec<EvaluatedPolicy> = records
         .iter()
         .zip(evaluations)
-        .map(|(record, evaluation)| {
-            let mut trajectory = Vec::new();
-            if trajectories {
-                trajectory.reserve(config.evaluation.moves as usize);
-                evaluation_run(
-                    config,
-                    &mut world(config),
-                    &record.policy,
-                    trial,
-                    record.number as u64,
-                    0,
-                    |s| trajectory.push(s),
-                );
-            }
-            EvaluatedPolicy {
-                prediction: predict(&record.policy, &learning.visited),
-                record: record.clone(),
-                evaluation,
-                trajectory,
-            }
+        .zip(paths)
+        .map(|((record, evaluation), trajectory)| EvaluatedPolicy {
+            prediction: predict(&record.policy, &learning.visited),
+            record: record.clone(),
+            evaluation,
+            trajectory,
         })
         .collect();
     let points: Vec<PolicyPoint> = policies.iter().map(EvaluatedPolicy::point).collect();
