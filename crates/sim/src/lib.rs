@@ -13,6 +13,7 @@
 //! |---|---|
 //! | [`world`] | the robot world of SPEC §2–4: arena, pose, sensors, actions with noise, rewards |
 //! | [`robot`] | the five [`Action`]s and the 16 [`SensorState`]s |
+//! | [`body`] | the robot's body outline at a pose, for renderers ([`body_corners`]) |
 //! | [`env`] | the [`Environment`] trait (Gymnasium-style `reset`/`step`) learners drive |
 //! | [`policy`] | [`Policy`]: one action or RAND per state, and its text form |
 //! | [`learn`] | the learners, their parameters and exploration, the learning trial and its history |
