@@ -33,7 +33,7 @@ pub mod rollout;
 pub mod seeding;
 pub mod world;
 
-pub use body::body_corners;
+pub use body::{Body, body_corners};
 pub use env::{Environment, Step};
 pub use learner::{
     ExplorationKind, Explorer, Learner, LearnerKind, LearnerParams, LearningParams, LearningStep,

@@ -319,7 +319,7 @@ impl RobotWorld {
             reach_x_max: params.arena_width + m,
             reach_y_max: params.arena_height + m,
             reach_min: -m,
-            offset: params.robot_width / 2.0 - params.sensor_inset,
+            offset: crate::body::Body::of(params).sensor_offset,
             max_forward: params.max_forward,
             forward_noise: params.forward_noise_max,
             turn_noise: params.turn_noise_max,
