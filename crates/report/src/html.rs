@@ -6,6 +6,7 @@ use std::fmt::Write;
 
 use entrobot_sim::SensorState;
 
+use crate::chart::inline_svg;
 use crate::data::{Estimate, MEASURE_KEYS, Results};
 use crate::figures::Figure;
 
@@ -225,14 +226,6 @@ fn findings_list(r: &Results) -> String {
     }
     s.push_str("</tbody></table>");
     s
-}
-
-/// Strips an XML declaration so that the SVG can sit inline in HTML.
-fn inline_svg(svg: &str) -> &str {
-    match svg.find("<svg") {
-        Some(i) => &svg[i..],
-        None => svg,
-    }
 }
 
 /// The whole `report.html`.

@@ -4,16 +4,47 @@
 //! wrote (`entrobot reproduce --out DIR`).
 //!
 //! What it is for: reading the directory's CSV and JSON files ([`data::Results`]), drawing the
-//! paper's Figures 2–6 as SVG ([`figures`]), laying out a self-contained `report.html`
-//! ([`html`]) and a self-contained `replay.html` that animates a recorded trajectory
-//! ([`replay`]). [`render`] returns every file's bytes; the caller writes them (the command
-//! line stages them atomically).
+//! paper's Figures 2–6 as SVG, laying out a self-contained `report.html` and a
+//! self-contained `replay.html` that animates a recorded trajectory. [`render`] returns every
+//! file's bytes; the caller writes them (the command line stages them atomically).
 //!
 //! What it is **not** for: it runs no simulation and recomputes no measure or finding — every
 //! number it shows is read from the directory, so the report always agrees with the files. It
 //! writes no files itself.
-#![deny(missing_docs)]
+//!
+//! ## Modules
+//!
+//! | module | role |
+//! | --- | --- |
+//! | [`data`] | reads a results directory into [`Results`] |
+//! | `chart` | the toolkit every figure shares: palette, markers, legends, inlining SVG |
+//! | [`figures`] | the per-policy charts (Figures 4a, 4b, 5, 6) and [`figures::all_figures`] |
+//! | `arena` | Figures 2 and 3: the arena with the robot's paths, the 16 sensor states |
+//! | [`html`] | `report.html` |
+//! | [`replay`] | `replay.html`, the animated trajectory |
+//! | [`study`] | a study's or sweep's figures and `study.html` |
+//!
+//! ## Example
+//!
+//! ```
+//! use entrobot_lab::config::ExperimentConfig;
+//! use entrobot_lab::experiment::reproduce;
+//! use entrobot_lab::output::{Invocation, write_reproduction};
+//!
+//! let dir = tempfile::tempdir().unwrap();
+//! let config = ExperimentConfig { seed: 1, ..Default::default() };
+//! let invocation = Invocation { command_line: vec![], wall_time_s: 0.0 };
+//! write_reproduction(dir.path(), &reproduce(&config, 0), invocation).unwrap();
+//!
+//! let rendered = entrobot_report::render(dir.path()).unwrap();
+//! let names: Vec<String> = rendered.files.iter().map(|(p, _)| p.display().to_string()).collect();
+//! assert!(names.contains(&"figures/entropy.svg".to_string()));
+//! assert!(names.contains(&"report.html".to_string()));
+//! assert_eq!(rendered.figures.len(), 6);
+//! ```
 
+mod arena;
+mod chart;
 pub mod data;
 pub mod figures;
 pub mod html;
@@ -26,9 +57,9 @@ pub use data::{ReadError, Results};
 pub use figures::{DrawError, Figure, SeriesInfo, SeriesKind};
 pub use replay::ReplaySource;
 
-/// A failure to make the report: an unreadable results directory or a figure that could not
-/// be drawn.
-#[derive(Debug, Clone, thiserror::Error)]
+/// A failure to make the report: an unreadable results directory, a figure that could not
+/// be drawn, or a replay of a policy that was not recorded.
+#[derive(Debug, thiserror::Error)]
 pub enum ReportError {
     /// A file of the results directory is missing or malformed.
     #[error(transparent)]
@@ -37,8 +68,23 @@ pub enum ReportError {
     #[error(transparent)]
     Draw(#[from] DrawError),
     /// The replay asked for a policy with no recorded trajectory.
-    #[error("{0}")]
-    Replay(String),
+    #[error("--policy {policy}: no such policy in {} (policies {})", .file.display(), list(.known))]
+    NoSuchPolicy {
+        /// The policy asked for.
+        policy: u32,
+        /// The file of recorded trajectories (`trajectories.csv`).
+        file: PathBuf,
+        /// The policies it has.
+        known: Vec<u32>,
+    },
+}
+
+fn list(known: &[u32]) -> String {
+    known
+        .iter()
+        .map(u32::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The files derived from a results directory, as paths relative to it and their bytes.

@@ -110,14 +110,10 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
             "learning",
         ),
         ReplaySource::Policy(k) => {
-            let t = r.trajectory(k).ok_or_else(|| {
-                let known: Vec<String> =
-                    r.trajectories.iter().map(|(p, _)| p.to_string()).collect();
-                ReportError::Replay(format!(
-                    "--policy {k}: no such policy in {} (policies {})",
-                    r.dir.join("trajectories.csv").display(),
-                    known.join(", ")
-                ))
+            let t = r.trajectory(k).ok_or_else(|| ReportError::NoSuchPolicy {
+                policy: k,
+                file: r.dir.join("trajectories.csv"),
+                known: r.trajectories.iter().map(|(p, _)| *p).collect(),
             })?;
             (
                 t,

@@ -10,32 +10,63 @@ use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
 
+use crate::chart::{INK, Marker, PALETTE, PlotError, Sample, inline_svg, legend_entry};
 use crate::html::esc;
 
 /// A failure to read a study or sweep directory or to draw its figures.
-#[derive(Debug, Clone, thiserror::Error)]
-#[error("{0}")]
-pub struct StudyReportError(pub String);
+#[derive(Debug, thiserror::Error)]
+pub enum StudyReportError {
+    /// A file could not be opened or read.
+    #[error("cannot read {}: {source}", path.display())]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// A CSV file could not be opened or is malformed.
+    #[error("{}: {source}", path.display())]
+    Csv {
+        /// The file.
+        path: PathBuf,
+        /// The CSV reader's error (with its line).
+        source: csv::Error,
+    },
+    /// A JSON file is malformed.
+    #[error("{}: {source}", path.display())]
+    Json {
+        /// The file.
+        path: PathBuf,
+        /// The JSON parser's error (with its line).
+        source: serde_json::Error,
+    },
+    /// A figure could not be drawn.
+    #[error("cannot draw {title}: {source}")]
+    Draw {
+        /// The figure's title.
+        title: String,
+        /// plotters' error.
+        source: PlotError,
+    },
+}
 
 type Res<T> = Result<T, StudyReportError>;
 
-fn err(m: impl Into<String>) -> StudyReportError {
-    StudyReportError(m.into())
-}
-
 /// Rows of a CSV file as maps from column to cell.
 fn read_csv(path: &Path) -> Res<Vec<BTreeMap<String, String>>> {
-    let mut r = csv::Reader::from_path(path)
-        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
-    let header: Vec<String> = r
-        .headers()
-        .map_err(|e| err(format!("{}: {e}", path.display())))?
-        .iter()
-        .map(String::from)
-        .collect();
+    let bad = |source| StudyReportError::Csv {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = std::fs::File::open(path).map_err(|source| StudyReportError::Read {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    let mut r = csv::Reader::from_reader(std::io::BufReader::new(file));
+    let header: Vec<String> = r.headers().map_err(bad)?.iter().map(String::from).collect();
     let mut rows = Vec::new();
     for rec in r.records() {
-        let rec = rec.map_err(|e| err(format!("{}: {e}", path.display())))?;
+        let rec = rec.map_err(bad)?;
         rows.push(
             header
                 .iter()
@@ -47,17 +78,17 @@ fn read_csv(path: &Path) -> Res<Vec<BTreeMap<String, String>>> {
     Ok(rows)
 }
 
+/// The text of a file.
+fn read_text(path: &Path) -> Res<String> {
+    std::fs::read_to_string(path).map_err(|source| StudyReportError::Read {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
 fn num(row: &BTreeMap<String, String>, key: &str) -> Option<f64> {
     row.get(key).and_then(|v| v.parse().ok())
 }
-
-const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
-const COLORS: [RGBColor; 4] = [
-    RGBColor(0x1b, 0x36, 0x6e),
-    RGBColor(0xc4, 0x4e, 0x1a),
-    RGBColor(0x5f, 0xa8, 0x3a),
-    RGBColor(0x8a, 0x3f, 0x9e),
-];
 
 /// A series: name, `(x, mean, low, high)` points (low/high equal to the mean when there is no
 /// interval).
@@ -68,7 +99,10 @@ struct Series {
 
 /// A chart of series with bands (`bands`) or error bars, with a legend.
 fn chart(title: &str, x_desc: &str, y_desc: &str, series: &[Series], bands: bool) -> Res<String> {
-    let e = |x: DrawingAreaErrorKind<_>| err(format!("cannot draw {title}: {x:?}"));
+    let e = |source| StudyReportError::Draw {
+        title: title.to_string(),
+        source,
+    };
     let (w, h, legend_w) = (820u32, 440u32, 230u32);
     let mut svg = String::new();
     {
@@ -107,7 +141,7 @@ fn chart(title: &str, x_desc: &str, y_desc: &str, series: &[Series], bands: bool
             .draw()
             .map_err(e)?;
         for (i, s) in series.iter().enumerate() {
-            let col = COLORS[i % COLORS.len()];
+            let col = PALETTE[i % PALETTE.len()];
             if bands {
                 let mut poly: Vec<(f64, f64)> = s.points.iter().map(|p| (p.0, p.3)).collect();
                 poly.extend(s.points.iter().rev().map(|p| (p.0, p.2)));
@@ -135,27 +169,8 @@ fn chart(title: &str, x_desc: &str, y_desc: &str, series: &[Series], bands: bool
         }
         let legend = legend.margin(40, 10, 4, 4);
         for (i, s) in series.iter().enumerate() {
-            let col = COLORS[i % COLORS.len()];
-            let y = 14 + 24 * i as i32;
-            legend
-                .draw(&Rectangle::new(
-                    [(0, y - 6), (30, y + 6)],
-                    col.mix(0.18).filled(),
-                ))
-                .map_err(e)?;
-            legend
-                .draw(&PathElement::new(
-                    vec![(0, y), (30, y)],
-                    col.stroke_width(2),
-                ))
-                .map_err(e)?;
-            legend
-                .draw(&Text::new(
-                    s.name.clone(),
-                    (38, y - 7),
-                    ("sans-serif", 13).into_font().color(&INK),
-                ))
-                .map_err(e)?;
+            let col = PALETTE[i % PALETTE.len()];
+            legend_entry(&legend, i, Sample::BandLine, col, Marker::Circle, &s.name).map_err(e)?;
         }
         root.present().map_err(e)?;
     }
@@ -273,21 +288,11 @@ fn findings_table(dir: &Path) -> Res<String> {
     Ok(s)
 }
 
-/// Strips an XML declaration so that the SVG can sit inline in HTML.
-fn inline(svg: &str) -> &str {
-    svg.find("<svg").map_or(svg, |i| &svg[i..])
-}
-
 /// `study.html` (self-contained: inline SVG and CSS) and the study's figures, as paths
 /// relative to `dir` with their bytes.
 pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
     let figures = study_figures(dir)?;
-    let summary = std::fs::read_to_string(dir.join("summary.txt")).map_err(|e| {
-        err(format!(
-            "cannot read {}: {e}",
-            dir.join("summary.txt").display()
-        ))
-    })?;
+    let summary = read_text(&dir.join("summary.txt"))?;
     let mut h = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>entrobot study</title><style>\
          body{font-family:system-ui,sans-serif;max-width:1100px;margin:0 auto;padding:1em 1.5em;color:#222}\
@@ -305,7 +310,7 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
         let _ = writeln!(
             h,
             "<figure>{}<figcaption>{}</figcaption></figure>",
-            inline(&f.svg),
+            inline_svg(&f.svg),
             esc(&f.caption)
         );
     }
@@ -326,15 +331,9 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
 /// chose against the swept key, with 95% intervals, one line per combination of the other
 /// swept keys.
 pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
-    let manifest: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("manifest.json")).map_err(|e| {
-            err(format!(
-                "cannot read {}: {e}",
-                dir.join("manifest.json").display()
-            ))
-        })?,
-    )
-    .map_err(|e| err(format!("{}: {e}", dir.join("manifest.json").display())))?;
+    let path = dir.join("manifest.json");
+    let manifest: serde_json::Value = serde_json::from_str(&read_text(&path)?)
+        .map_err(|source| StudyReportError::Json { path, source })?;
     let fig = &manifest["job"]["figure"];
     let (Some(x), Some(measure)) = (fig["x"].as_str(), fig["measure"].as_str()) else {
         return Ok(Vec::new());
