@@ -82,7 +82,7 @@ fn write_files(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     }
 }
 
-/// Writes `figures/*.svg`, `report.html` and `replay.html` (the learning trial) into the
+/// Writes `figures/*.svg`, `figures/*.png`, `report.html` and `replay.html` (the learning trial) into the
 /// results directory `dir`, from its files alone.
 pub fn write_report(dir: &Path) -> Result<usize> {
     check_dir(dir)?;
@@ -96,7 +96,7 @@ pub fn cmd_report(a: ReportArgs, out: &mut dyn Write) -> Result<()> {
     let n = write_report(&a.dir)?;
     writeln!(
         out,
-        "{n} files written to {}: figures/*.svg, report.html, replay.html",
+        "{n} files written to {}: figures/*.svg and *.png, report.html, replay.html",
         a.dir.display()
     )?;
     Ok(())

@@ -409,6 +409,31 @@ fn check_report(s: &Session, results: &Path, artefacts: &Path) {
     assert_eq!(v["t1"], 9, "{v}");
     assert_eq!(v["paper"], 8, "{v}");
     assert_eq!(v["scripts"], 0, "{v}");
+    // Table 1 and the paper's side by side, as the text says ("Left … Right").
+    let t = s.js(
+        "const a = document.getElementById('table1').parentElement.getBoundingClientRect(); \
+         const b = document.getElementById('paper-table1').parentElement.getBoundingClientRect(); \
+         return { at: a.top, bt: b.top, ar: a.right, bl: b.left, page: document.documentElement.scrollWidth, win: document.documentElement.clientWidth };",
+    );
+    assert_eq!(
+        t["at"], t["bt"],
+        "the two Table 1s do not sit side by side: {t}"
+    );
+    assert!(t["bl"].as_f64() >= t["ar"].as_f64(), "{t}");
+    assert!(
+        t["page"].as_f64() <= t["win"].as_f64(),
+        "report.html scrolls sideways: {t}"
+    );
+    // The measures table scrolls in its own box, and names "policy" once.
+    let m = s.js(
+        "const w = document.getElementById('measures').parentElement; \
+         return { overflow: getComputedStyle(w).overflowX, \
+                  policy: [...document.querySelectorAll('#measures thead th')].filter(h => h.textContent.trim() === 'policy').length, \
+                  fits: w.getBoundingClientRect().right <= document.documentElement.clientWidth };",
+    );
+    assert_eq!(m["overflow"], "auto", "{m}");
+    assert_eq!(m["policy"], 1, "{m}");
+    assert_eq!(m["fits"], true, "{m}");
     let errors = s.errors();
     assert!(
         errors.is_empty(),
@@ -434,9 +459,24 @@ fn check_replay(s: &Session, results: &Path, artefacts: &Path) {
     let shot0 = s.screenshot(Some("#arena"), &artefacts.join("replay-move-0.png"));
     let data0 = s.js("return document.getElementById('arena').toDataURL();");
 
+    // The legend says what a filled sensor means; no move has a result yet.
+    let legend = s.js("return document.getElementById('legend').textContent;");
+    assert!(
+        legend.as_str().unwrap().contains("sensor on dark floor"),
+        "{legend}"
+    );
+    let result = s.js("return document.getElementById('result').textContent;");
+    assert!(result.as_str().unwrap().starts_with('—'), "{result}");
+
     // Step forward and back with the buttons.
     s.click("#fwd");
     assert_eq!(s.moves(), 1);
+    // The result of the last move: its action, reward and the state it led to.
+    let result = s.js("return document.getElementById('result').textContent;");
+    assert!(
+        result.as_str().unwrap().contains("points, moved"),
+        "{result}"
+    );
     s.click("#fwd");
     s.click("#fwd");
     assert_eq!(s.moves(), 3);
@@ -480,6 +520,13 @@ fn check_replay(s: &Session, results: &Path, artefacts: &Path) {
     assert!(after > mid, "space did not play: {mid} -> {after}");
     s.key("\u{E010}"); // End
     assert_eq!(s.moves(), 501);
+    // Play at the end starts again from the first move.
+    s.click("#play");
+    assert_eq!(s.js("return document.body.dataset.playing;"), "1");
+    let again = s.moves();
+    s.click("#play");
+    assert!(again < 100, "Play at the end went to move {again}");
+    s.js("document.activeElement.blur(); return 0;");
     s.key("\u{E011}"); // Home
     assert_eq!(s.moves(), 0);
 
@@ -539,6 +586,40 @@ fn check_long_replay(s: &Session, dir: &Path, artefacts: &Path) {
     assert!(
         end < Duration::from_secs(3) && back < Duration::from_secs(3),
         "End {end:?}, back {back:?}"
+    );
+    // The policy table scrolls in its own box, the page does not scroll sideways, and the
+    // current policy's column is in view.
+    let v = s.js(
+        "const box = document.getElementById('tablebox').getBoundingClientRect(); \
+         const th = document.querySelector('th.curcol').getBoundingClientRect(); \
+         return { policies: JSON.parse(document.getElementById('meta').textContent).policies.length, \
+                  page: document.documentElement.scrollWidth, win: document.documentElement.clientWidth, \
+                  inner: document.getElementById('tablebox').scrollWidth, outer: document.getElementById('tablebox').clientWidth, \
+                  left: th.left >= box.left - 1, right: th.right <= box.right + 1 };",
+    );
+    assert!(
+        v["page"].as_f64() <= v["win"].as_f64(),
+        "the page scrolls sideways: {v}"
+    );
+    assert_eq!(
+        (v["left"].clone(), v["right"].clone()),
+        (json!(true), json!(true)),
+        "{v}"
+    );
+    if v["policies"].as_u64().unwrap() > 15 {
+        assert!(v["inner"].as_f64() > v["outer"].as_f64(), "{v}");
+    }
+    // At the last of 100 000 moves the arena is still readable: visits are shaded in many
+    // tones (a heat map), not one solid colour.
+    let tones = s.js(
+        "const c = document.getElementById('arena'); \
+         const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data; \
+         const seen = new Set(); for (let i = 0; i < d.length; i += 4 * 3) seen.add(d[i] << 16 | d[i+1] << 8 | d[i+2]); \
+         return seen.size;",
+    );
+    assert!(
+        tones.as_u64().unwrap() > 40,
+        "only {tones} colours after 100 000 moves"
     );
     s.key("\u{E011}"); // Home
     s.js("const e = document.getElementById('speed'); e.value = '10000'; return 0;");

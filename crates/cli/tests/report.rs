@@ -23,13 +23,19 @@ fn reproduce(dir: &Path, extra: &[&str]) {
     );
 }
 
-const DERIVED: [&str; 8] = [
+const DERIVED: [&str; 14] = [
     "figures/arena.svg",
     "figures/states.svg",
     "figures/entropy.svg",
     "figures/reward-entropy.svg",
     "figures/total-reward.svg",
     "figures/predicted.svg",
+    "figures/arena.png",
+    "figures/states.png",
+    "figures/entropy.png",
+    "figures/reward-entropy.png",
+    "figures/total-reward.png",
+    "figures/predicted.png",
     "report.html",
     "replay.html",
 ];
@@ -68,7 +74,7 @@ fn reproduce_writes_the_report_and_report_redraws_it_identically() {
     std::fs::remove_file(dir.join("report.html")).unwrap();
     let out = entrobot().arg("report").arg(&dir).output().unwrap();
     assert!(out.status.success());
-    assert!(String::from_utf8_lossy(&out.stdout).contains("8 files written"));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("14 files written"));
     for (f, b) in DERIVED.iter().zip(before) {
         assert_eq!(std::fs::read(dir.join(f)).unwrap(), b, "{f} differs");
     }

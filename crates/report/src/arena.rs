@@ -2,160 +2,194 @@
 //! body and sensors drawn where the simulator puts them, [`entrobot_sim::Body`]), and the 16
 //! sensor states.
 
-use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
-
-use crate::chart::{BORDER, INK, PlotResult, hex};
+use crate::chart::{Anchor, Axis, BLACK, BORDER, INK, Rgb, Svg, WHITE, num};
 use crate::data::{Move, Results};
-use crate::figures::{Figure, SeriesInfo, SeriesKind};
+use crate::figures::{Drawn, SeriesInfo, SeriesKind};
 use entrobot_sim::{Body, Pose, SensorState};
 
-/// The outline of the robot body (closed), its sensors FL, FR, RL, RR and a line from its
-/// centre to its front, in world coordinates (cm), for the pose of move `m`.
-struct RobotShape {
-    body: Vec<(f64, f64)>,
-    sensors: [(f64, f64); 4],
-    nose: [(f64, f64); 2],
-}
+const START: Rgb = Rgb(0x1e, 0x7a, 0x3a);
+const END: Rgb = Rgb(0xb0, 0x24, 0x24);
+const PATH: Rgb = Rgb(0x2b, 0x5c, 0xb8);
+const GREY: Rgb = Rgb(0xb0, 0xb0, 0xb0);
 
-fn robot_shape(m: &Move, body: &Body) -> RobotShape {
+/// Draws the robot of move `m` (its body, a line from its centre to its front, its sensors
+/// filled where they read dark) with `to_px` mapping cm to pixels.
+fn robot(
+    svg: &mut Svg,
+    m: &Move,
+    body: &Body,
+    color: Rgb,
+    to_px: &dyn Fn((f64, f64)) -> (f64, f64),
+) {
     let pose = Pose {
         x: m.x,
         y: m.y,
         heading: m.heading,
     };
-    let mut outline = body.corners_at(pose).to_vec();
-    outline.push(outline[0]);
-    RobotShape {
-        body: outline,
-        sensors: body.sensors_at(pose),
-        nose: [(m.x, m.y), Body::to_world(pose, body.front())],
+    let outline: Vec<(f64, f64)> = body.corners_at(pose).iter().map(|&p| to_px(p)).collect();
+    let stroke = format!(
+        " stroke=\"{}\" stroke-width=\"2\" stroke-linejoin=\"round\"",
+        color.hex()
+    );
+    svg.polygon(&outline, "none", &stroke);
+    svg.line(
+        to_px((m.x, m.y)),
+        to_px(Body::to_world(pose, body.front())),
+        color,
+        2.0,
+        " stroke-linecap=\"round\"",
+    );
+    for (i, p) in body.sensors_at(pose).iter().enumerate() {
+        let dark = m.state & (1 << i) != 0;
+        let fill = if dark { BLACK } else { WHITE };
+        svg.circle(
+            to_px(*p),
+            3.0,
+            &fill.hex(),
+            " stroke=\"#000000\" stroke-width=\"1\"",
+        );
     }
 }
 
-pub(crate) fn arena_figure(r: &Results) -> PlotResult<Figure> {
+pub(crate) fn arena_figure(r: &Results) -> Drawn {
     let w = &r.manifest.world;
     let (aw, ah) = (w.arena_width, w.arena_height);
-    let robot = Body::of(w);
+    let body = Body::of(w);
     let pad = 8.0f64; // cm of dark border drawn around the white area
     let scale = 230.0 / (aw + 2.0 * pad); // pixels per cm
-    let plot_w = ((aw + 2.0 * pad) * scale).round() as u32;
-    let plot_h = ((ah + 2.0 * pad) * scale).round() as u32;
-    let (margin, xl, yl, title_h) = (6u32, 30u32, 38u32, 22u32);
-    let panel_w = plot_w + yl + 2 * margin;
-    let panel_h = plot_h + xl + 2 * margin + title_h;
+    let (plot_w, plot_h) = ((aw + 2.0 * pad) * scale, (ah + 2.0 * pad) * scale);
+    // Room around each plot: its title above, tick labels and the axis description left and
+    // below, and a gap to the next panel; a margin around the whole figure.
+    let (title_h, left, below, gap, margin) = (22.0, 46.0, 40.0, 18.0, 14.0);
+    let panel_w = left + plot_w + gap;
+    let panel_h = title_h + plot_h + below;
     let n = r.trajectories.len().max(1);
     let cols = n.min(3);
     let rows = n.div_ceil(cols);
-    let legend_h = 34u32;
-    let width = panel_w * cols as u32;
-    let height = panel_h * rows as u32 + legend_h;
-    let start_c = RGBColor(0x1e, 0x7a, 0x3a);
-    let end_c = RGBColor(0xb0, 0x24, 0x24);
-    let path_c = RGBColor(0x2b, 0x5c, 0xb8);
+    let legend_h = 30.0;
+    let width = 2.0 * margin + panel_w * cols as f64 - gap;
+    let height = 2.0 * margin + panel_h * rows as f64 + legend_h;
+    let x_axis = Axis::nice(0.0, aw, true, 2);
+    let y_axis = Axis::nice(0.0, ah, true, 2);
 
-    let mut svg = String::new();
+    let mut svg = Svg::new(width, height);
     let mut series = Vec::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let (grid, legend) = root.split_vertically(panel_h * rows as u32);
-        let panels = grid.split_evenly((rows, cols));
-        for ((policy, moves), panel) in r.trajectories.iter().zip(panels) {
-            let (title, body) = panel.split_vertically(title_h);
-            title.draw(&Text::new(
-                format!("policy {policy}: first run, {} moves", moves.len()),
-                (yl as i32 + margin as i32, 5),
-                ("sans-serif", 13).into_font().color(&INK),
-            ))?;
-            let x_range = -pad..(-pad + plot_w as f64 / scale);
-            let y_range = -pad..(-pad + plot_h as f64 / scale);
-            let mut chart = ChartBuilder::on(&body)
-                .margin(margin)
-                .x_label_area_size(xl)
-                .y_label_area_size(yl)
-                .build_cartesian_2d(x_range.clone(), y_range.clone())?;
-            chart
-                .configure_mesh()
-                .disable_mesh()
-                .x_labels(3)
-                .y_labels(4)
-                .x_desc("x (cm)")
-                .y_desc("y (cm)")
-                .axis_desc_style(("sans-serif", 11))
-                .label_style(("sans-serif", 10))
-                .draw()?;
-            chart.draw_series(std::iter::once(Rectangle::new(
-                [(x_range.start, y_range.start), (x_range.end, y_range.end)],
-                BORDER.filled(),
-            )))?;
-            chart.draw_series(std::iter::once(Rectangle::new(
-                [(0.0, 0.0), (aw, ah)],
-                WHITE.filled(),
-            )))?;
-            chart.draw_series(LineSeries::new(
-                moves.iter().map(|m| (m.x, m.y)),
-                path_c.stroke_width(1),
-            ))?;
-            series.push(SeriesInfo {
-                name: format!("policy {policy} path"),
-                kind: SeriesKind::Path,
-                color: hex(path_c),
-                points: moves.len(),
-            });
-            for (m, color, width) in [(moves.first(), start_c, 2u32), (moves.last(), end_c, 2u32)] {
-                let Some(m) = m else { continue };
-                let shape = robot_shape(m, &robot);
-                chart.draw_series(std::iter::once(PathElement::new(
-                    shape.body,
-                    color.stroke_width(width),
-                )))?;
-                chart.draw_series(std::iter::once(PathElement::new(
-                    shape.nose.to_vec(),
-                    color.stroke_width(2),
-                )))?;
-                for (i, p) in shape.sensors.iter().enumerate() {
-                    let dark = m.state & (1 << i) != 0;
-                    let fill = if dark { BLACK.filled() } else { WHITE.filled() };
-                    chart.draw_series(std::iter::once(Circle::new(*p, 3, fill)))?;
-                    chart.draw_series(std::iter::once(Circle::new(
-                        *p,
-                        3,
-                        BLACK.stroke_width(1),
-                    )))?;
-                }
+    for (i, (policy, moves)) in r.trajectories.iter().enumerate() {
+        let ox = margin + (i % cols) as f64 * panel_w + left;
+        let oy = margin + (i / cols) as f64 * panel_h + title_h;
+        let to_px = |(x, y): (f64, f64)| (ox + (x + pad) * scale, oy + (ah + pad - y) * scale);
+        svg.text(
+            (ox, oy - 8.0),
+            13.0,
+            Anchor::Start,
+            INK,
+            "",
+            &format!("policy {policy}: first run, {} moves", moves.len()),
+        );
+        svg.rect(ox, oy, plot_w, plot_h, BORDER, "");
+        let (wx, wy) = to_px((0.0, ah));
+        svg.rect(wx, wy, aw * scale, ah * scale, WHITE, "");
+        // Integer cm ticks on the white area's edges.
+        let base = oy + plot_h;
+        svg.line((ox, base), (ox + plot_w, base), INK, 1.0, "");
+        svg.line((ox, oy), (ox, base), INK, 1.0, "");
+        for &t in x_axis.ticks.iter().filter(|&&t| t <= aw) {
+            let x = to_px((t, 0.0)).0;
+            svg.line((x, base), (x, base + 4.0), INK, 1.0, "");
+            svg.text(
+                (x, base + 16.0),
+                10.0,
+                Anchor::Middle,
+                INK,
+                "",
+                &x_axis.label(t),
+            );
+        }
+        for &t in y_axis.ticks.iter().filter(|&&t| t <= ah) {
+            let y = to_px((0.0, t)).1;
+            svg.line((ox - 4.0, y), (ox, y), INK, 1.0, "");
+            svg.text(
+                (ox - 6.0, y + 3.5),
+                10.0,
+                Anchor::End,
+                INK,
+                "",
+                &y_axis.label(t),
+            );
+        }
+        svg.text(
+            (ox + plot_w / 2.0, base + 31.0),
+            11.0,
+            Anchor::Middle,
+            INK,
+            "",
+            "x (cm)",
+        );
+        let (dx, dy) = (ox - 34.0, oy + plot_h / 2.0);
+        svg.text(
+            (dx, dy),
+            11.0,
+            Anchor::Middle,
+            INK,
+            &format!(" transform=\"rotate(-90 {} {})\"", num(dx), num(dy)),
+            "y (cm)",
+        );
+        let path: Vec<(f64, f64)> = moves.iter().map(|m| to_px((m.x, m.y))).collect();
+        svg.polyline(&path, PATH, 1.0, " stroke-opacity=\"0.8\"");
+        series.push(SeriesInfo {
+            name: format!("policy {policy} path"),
+            kind: SeriesKind::Path,
+            color: PATH.hex(),
+            points: moves.len(),
+        });
+        for (m, color) in [(moves.first(), START), (moves.last(), END)] {
+            if let Some(m) = m {
+                robot(&mut svg, m, &body, color, &to_px);
             }
         }
-        // The legend strip.
-        let font = ("sans-serif", 13).into_font().color(&INK);
-        let y = 16;
-        legend.draw(&PathElement::new(
-            vec![(12, y), (40, y)],
-            path_c.stroke_width(2),
-        ))?;
-        legend.draw(&Text::new(
-            "path of the robot's centre",
-            (46, y - 7),
-            font.clone(),
-        ))?;
-        let mut x = 250;
-        for (c, label) in [(start_c, "start pose"), (end_c, "last recorded pose")] {
-            legend.draw(&Rectangle::new(
-                [(x, y - 7), (x + 14, y + 7)],
-                c.stroke_width(2),
-            ))?;
-            legend.draw(&Text::new(label, (x + 20, y - 7), font.clone()))?;
-            x += 170;
-        }
-        legend.draw(&Circle::new((x, y), 4, BLACK.filled()))?;
-        legend.draw(&Text::new("dark sensor", (x + 8, y - 7), font.clone()))?;
-        x += 100;
-        legend.draw(&Circle::new((x, y), 4, BLACK.stroke_width(1)))?;
-        legend.draw(&Text::new("light sensor", (x + 8, y - 7), font))?;
-        root.present()?;
     }
-    Ok(Figure {
-        file: "arena.svg",
+    // The legend strip under the panels.
+    let y = height - margin - legend_h / 2.0 + 4.0;
+    let mut x = margin + left;
+    svg.line((x, y - 4.0), (x + 26.0, y - 4.0), PATH, 2.0, "");
+    svg.text(
+        (x + 32.0, y),
+        12.0,
+        Anchor::Start,
+        INK,
+        "",
+        "path of the robot's centre",
+    );
+    x += 210.0;
+    for (c, label) in [(START, "start pose"), (END, "last recorded pose")] {
+        let stroke = format!(" stroke=\"{}\" stroke-width=\"2\"", c.hex());
+        svg.polygon(
+            &[
+                (x, y - 10.0),
+                (x + 12.0, y - 10.0),
+                (x + 12.0, y + 2.0),
+                (x, y + 2.0),
+            ],
+            "none",
+            &stroke,
+        );
+        svg.text((x + 18.0, y), 12.0, Anchor::Start, INK, "", label);
+        x += if label == "start pose" { 100.0 } else { 150.0 };
+    }
+    for (fill, label) in [
+        (BLACK, "sensor on dark floor"),
+        (WHITE, "sensor on white floor"),
+    ] {
+        svg.circle(
+            (x + 4.0, y - 4.0),
+            4.0,
+            &fill.hex(),
+            " stroke=\"#000000\" stroke-width=\"1\"",
+        );
+        svg.text((x + 12.0, y), 12.0, Anchor::Start, INK, "", label);
+        x += 160.0;
+    }
+    Drawn {
         title: "Figure 2: the arena and the robot's paths".into(),
         caption: format!(
             "The arena to scale: the white area is {aw} × {ah} cm, surrounded by the dark border. \
@@ -165,96 +199,94 @@ pub(crate) fn arena_figure(r: &Results) -> PlotResult<Figure> {
              corner sensors, filled where the sensor reads dark.",
             r.manifest.evaluation_moves, w.robot_width
         ),
-        svg,
+        svg: svg.finish(),
         series,
-    })
+    }
 }
 
-pub(crate) fn states_figure(r: &Results) -> PlotResult<Figure> {
+pub(crate) fn states_figure(r: &Results) -> Drawn {
     let counts = r.learning_state_counts();
     let total: u64 = counts.iter().sum();
-    let (cell_w, cell_h, cols) = (190i32, 150i32, 4i32);
-    let title_h = 40;
-    let width = (cell_w * cols) as u32;
-    let height = (title_h + cell_h * 4 + 10) as u32;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (width, height)).into_drawing_area();
-        root.fill(&WHITE)?;
-        root.draw(&Text::new(
-            format!(
-                "The 16 sensor states (front up) and how often each was met in the learning \
-                 trial ({total} moves)"
-            ),
-            (12, 12),
-            ("sans-serif", 15).into_font().color(&INK),
-        ))?;
-        for s in SensorState::all() {
-            let i = s.index() as i32;
-            let (cx, cy) = (
-                (i % cols) * cell_w + cell_w / 2,
-                title_h + (i / cols) * cell_h + 48,
-            );
-            let seen = counts[s.index()] > 0;
-            let body_c = if seen {
-                INK
-            } else {
-                RGBColor(0xb0, 0xb0, 0xb0)
-            };
-            let h = 30;
-            root.draw(&Rectangle::new(
-                [(cx - h, cy - h), (cx + h, cy + h)],
-                body_c.stroke_width(2),
-            ))?;
-            // The front: a small arrow on the top edge.
-            root.draw(&Polygon::new(
-                vec![
-                    (cx - 7, cy - h + 12),
-                    (cx + 7, cy - h + 12),
-                    (cx, cy - h + 2),
-                ],
-                body_c.filled(),
-            ))?;
-            // FL top-left, FR top-right, RL bottom-left, RR bottom-right.
-            let corners = [
+    let (cell_w, cell_h, cols) = (190.0, 150.0, 4usize);
+    let (title_h, margin) = (40.0, 10.0);
+    let width = cell_w * cols as f64 + 2.0 * margin;
+    let height = title_h + cell_h * 4.0 + 2.0 * margin;
+    let mut svg = Svg::new(width, height);
+    svg.text(
+        (width / 2.0, margin + 18.0),
+        15.0,
+        Anchor::Middle,
+        INK,
+        " font-weight=\"bold\"",
+        &format!("The 16 sensor states (front up) and how often each was met in the learning trial ({total} moves)"),
+    );
+    for s in SensorState::all() {
+        let i = s.index();
+        let (cx, cy) = (
+            margin + (i % cols) as f64 * cell_w + cell_w / 2.0,
+            margin + title_h + (i / cols) as f64 * cell_h + 48.0,
+        );
+        let seen = counts[i] > 0;
+        let c = if seen { INK } else { GREY };
+        let h = 30.0;
+        let stroke = format!(" stroke=\"{}\" stroke-width=\"2\"", c.hex());
+        svg.polygon(
+            &[
                 (cx - h, cy - h),
                 (cx + h, cy - h),
-                (cx - h, cy + h),
                 (cx + h, cy + h),
-            ];
-            for (b, p) in corners.iter().enumerate() {
-                let dark = s.bits() & (1 << b) != 0;
-                let fill = if dark { BLACK.filled() } else { WHITE.filled() };
-                root.draw(&Circle::new(*p, 8, fill))?;
-                root.draw(&Circle::new(*p, 8, body_c.stroke_width(2)))?;
-            }
-            let font = ("sans-serif", 13)
-                .into_font()
-                .color(&body_c)
-                .pos(Pos::new(HPos::Center, VPos::Top));
-            let text = format!("{} = {}", s.bits(), s.name());
-            root.draw(&Text::new(text.clone(), (cx, cy + h + 14), font.clone()))?;
-            let c = counts[s.index()];
-            let freq = if total > 0 {
-                format!("{c} ({:.1}%)", 100.0 * c as f64 / total as f64)
-            } else {
-                "0".into()
-            };
-            let text = if seen { freq } else { "never met".into() };
-            root.draw(&Text::new(text.clone(), (cx, cy + h + 32), font))?;
+                (cx - h, cy + h),
+            ],
+            "none",
+            &stroke,
+        );
+        // The front: a small arrow below the top edge.
+        svg.polygon(
+            &[
+                (cx - 7.0, cy - h + 12.0),
+                (cx + 7.0, cy - h + 12.0),
+                (cx, cy - h + 3.0),
+            ],
+            &c.hex(),
+            "",
+        );
+        // FL top-left, FR top-right, RL bottom-left, RR bottom-right.
+        let corners = [
+            (cx - h, cy - h),
+            (cx + h, cy - h),
+            (cx - h, cy + h),
+            (cx + h, cy + h),
+        ];
+        for (b, p) in corners.iter().enumerate() {
+            let dark = s.bits() & (1 << b) != 0;
+            let fill = if dark { BLACK } else { WHITE };
+            svg.circle(*p, 8.0, &fill.hex(), &stroke);
         }
-        root.present()?;
+        svg.text(
+            (cx, cy + h + 26.0),
+            13.0,
+            Anchor::Middle,
+            c,
+            "",
+            &format!("{} = {}", s.bits(), s.name()),
+        );
+        let n = counts[i];
+        let text = if !seen {
+            "never met".to_string()
+        } else {
+            format!("{n} ({:.1}%)", 100.0 * n as f64 / total.max(1) as f64)
+        };
+        svg.text((cx, cy + h + 44.0), 13.0, Anchor::Middle, c, "", &text);
     }
     let series = SensorState::all()
         .map(|s| SeriesInfo {
             name: s.name(),
             kind: SeriesKind::Markers,
-            color: hex(INK),
+            color: INK.hex(),
             points: counts[s.index()] as usize,
         })
         .collect();
-    Ok(Figure {
-        file: "states.svg",
+    Drawn {
         title: "Figure 3: the robot's sensor states".into(),
         caption: format!(
             "The 16 sensor states, numbered by the bitmask FL = 1, FR = 2, RL = 4, RR = 8, each \
@@ -262,7 +294,7 @@ pub(crate) fn states_figure(r: &Results) -> PlotResult<Figure> {
              with how many of the {total} decision points of the learning trial met it (grey: \
              never met)."
         ),
-        svg,
+        svg: svg.finish(),
         series,
-    })
+    }
 }

@@ -1,22 +1,20 @@
-//! The paper's figures, drawn as SVG with `plotters` from a [`Results`] directory: the
-//! per-policy charts (Figures 4a, 4b, 5 and 6) here, the arena and the sensor states
-//! (Figures 2 and 3) in [`crate::arena`], on the shared [`crate::chart`] toolkit.
-//!
-//! Text is written as SVG `<text>` elements for the viewer to render (plotters is built
-//! without its font features, so no system font library is needed); there is no PNG output.
-
-use plotters::prelude::*;
+//! The paper's figures from a [`Results`] directory, each as SVG and as PNG: the per-policy
+//! charts (Figures 4a, 4b, 5 and 6) here, the arena and the sensor states (Figures 2 and 3)
+//! in `arena`, all on the shared `chart` toolkit and rendered to PNG by [`crate::png`].
 
 use crate::arena;
 use crate::chart::{
-    DARK, INK, LIGHT, MID, Marker, PlotError, PlotResult, Sample, hex, legend_entry, shape,
+    Axis, DARK, Entry, INK, LIGHT, LineChart, MID, Marker, Rgb, Series, SeriesKind as Kind,
 };
 use crate::data::{Estimate, Results};
+use crate::png::{PngError, svg_to_png};
+
+pub use crate::chart::SeriesKind;
 
 /// One drawn figure: its file name under `figures/`, a caption, and what it plots.
 #[derive(Debug, Clone)]
 pub struct Figure {
-    /// The file name (`entropy.svg`, …).
+    /// The SVG's file name (`entropy.svg`, …); the PNG's is the same with `.png`.
     pub file: &'static str,
     /// A title.
     pub title: String,
@@ -24,14 +22,28 @@ pub struct Figure {
     pub caption: String,
     /// The SVG document.
     pub svg: String,
-    /// The plotted series, in legend order.
+    /// The same figure as PNG ([`crate::png::SCALE`] times the SVG's pixel size).
+    pub png: Vec<u8>,
+    /// The plotted series, in drawing order.
     pub series: Vec<SeriesInfo>,
 }
 
-/// A plotted series: its legend name, how it is drawn, and its number of points.
+impl Figure {
+    /// The PNG's file name (`entropy.png`, …).
+    pub fn png_file(&self) -> String {
+        png_name(self.file)
+    }
+}
+
+/// `name.svg` → `name.png`.
+pub(crate) fn png_name(svg_file: &str) -> String {
+    format!("{}.png", svg_file.trim_end_matches(".svg"))
+}
+
+/// A plotted series: its name, how it is drawn, and its number of points.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SeriesInfo {
-    /// The name in the legend.
+    /// Its name (the legend names its measure).
     pub name: String,
     /// How it is drawn.
     pub kind: SeriesKind,
@@ -41,51 +53,28 @@ pub struct SeriesInfo {
     pub points: usize,
 }
 
-/// How a series is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SeriesKind {
-    /// A solid line with small filled markers.
-    Solid,
-    /// A dashed line.
-    Dashed,
-    /// Hollow markers, unconnected.
-    Markers,
-    /// A translucent band (95% confidence interval).
-    Band,
-    /// A robot path (arena figure).
-    Path,
-}
-
-/// A figure that could not be drawn: its file and plotters' error.
+/// A figure that could not be rendered: its file and the renderer's error.
 #[derive(Debug, thiserror::Error)]
 #[error("cannot draw {file}: {source}")]
 pub struct DrawError {
     /// The figure's file.
     pub file: &'static str,
-    /// The backend's error.
+    /// The PNG renderer's error.
     #[source]
-    pub source: PlotError,
+    pub source: PngError,
 }
 
-/// One measure of a policy chart: mean line with band, first-run markers, or a prediction.
-struct Line {
-    name: String,
-    kind: SeriesKind,
-    color: RGBColor,
-    marker: Marker,
-    points: Vec<(f64, f64)>,
-    /// Lower and upper band edges per point (band series only).
-    band: Vec<(f64, f64, f64)>,
+/// A figure before its PNG is rendered.
+pub(crate) struct Drawn {
+    pub(crate) title: String,
+    pub(crate) caption: String,
+    pub(crate) svg: String,
+    pub(crate) series: Vec<SeriesInfo>,
 }
 
-/// The mean with its band (when there are intervals) and the first run, for one measure.
-fn measure_lines(
-    r: &Results,
-    key: &str,
-    label: &str,
-    color: RGBColor,
-    marker: Marker,
-) -> Vec<Line> {
+/// The series of one measure: its band (when there are intervals), its mean and, with more
+/// than one run, its first run.
+fn measure_lines(r: &Results, key: &str, label: &str, color: Rgb, marker: Marker) -> Vec<Series> {
     let est: Vec<(f64, Estimate)> = r
         .summary
         .iter()
@@ -93,9 +82,9 @@ fn measure_lines(
         .collect();
     let mut lines = Vec::new();
     if est.iter().all(|(_, e)| e.ci95.is_some()) {
-        lines.push(Line {
+        lines.push(Series {
             name: format!("{label} 95% interval"),
-            kind: SeriesKind::Band,
+            kind: Kind::Band,
             color,
             marker,
             points: Vec::new(),
@@ -109,22 +98,22 @@ fn measure_lines(
         });
     }
     let runs = r.manifest.runs;
-    lines.push(Line {
+    lines.push(Series {
         name: if runs == 1 {
             format!("{label} (one run)")
         } else {
             format!("{label} mean of {runs} runs")
         },
-        kind: SeriesKind::Solid,
+        kind: Kind::Solid,
         color,
         marker,
         points: est.iter().map(|(x, e)| (*x, e.mean)).collect(),
         band: Vec::new(),
     });
     if runs > 1 {
-        lines.push(Line {
+        lines.push(Series {
             name: format!("{label} first run"),
-            kind: SeriesKind::Markers,
+            kind: Kind::Markers,
             color,
             marker,
             points: est.iter().map(|(x, e)| (*x, e.first)).collect(),
@@ -134,149 +123,128 @@ fn measure_lines(
     lines
 }
 
-const CHART_W: u32 = 820;
-const CHART_H: u32 = 440;
-const LEGEND_W: u32 = 230;
+/// The legend of measure charts: one entry per measure (its colour and marker), then one per
+/// way of drawing (in ink): mean and band, first run.
+fn measure_legend(r: &Results, measures: &[(&str, Rgb, Marker)]) -> Vec<Entry> {
+    let mut e: Vec<Entry> = measures
+        .iter()
+        .map(|&(l, c, m)| Entry::new(l, Kind::Solid, c, m))
+        .collect();
+    let runs = r.manifest.runs;
+    if runs == 1 {
+        e.push(Entry::new(
+            "one run per policy",
+            Kind::Solid,
+            INK,
+            Marker::Circle,
+        ));
+    } else {
+        e.push(Entry::new(
+            format!("mean of {runs} runs, 95% interval"),
+            Kind::BandLine,
+            INK,
+            Marker::Circle,
+        ));
+        e.push(Entry::new("first run", Kind::Markers, INK, Marker::Circle));
+    }
+    e
+}
 
-/// Draws a chart of values against policy number with a legend on the right.
+/// The x axis of policy numbers 1…k: a tick at every policy up to 25 policies, at a round
+/// step beyond.
+fn policy_axis(k: usize) -> Axis {
+    let k = k.max(1) as i64;
+    let step = if k <= 25 {
+        1
+    } else {
+        Axis::nice(0.0, k as f64, true, 12).ticks[1] as i64
+    };
+    let first = if step == 1 { 1 } else { step };
+    let mut ticks: Vec<i64> = (0..)
+        .map(|i| first + i * step)
+        .take_while(|&t| t <= k)
+        .collect();
+    if step > 1 {
+        ticks.insert(0, 1);
+    }
+    Axis::integers(0.5, k as f64 + 0.5, ticks)
+}
+
+/// A chart against policy number whose y axis runs from 0 (or below, for negative data) to
+/// a round value above the data; `integer` for quantities that are integers.
 fn policy_chart(
     title: &str,
     y_desc: &str,
     policies: usize,
-    lines: &[Line],
-) -> PlotResult<(String, Vec<SeriesInfo>)> {
-    let mut svg = String::new();
-    let mut infos = Vec::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (CHART_W, CHART_H)).into_drawing_area();
-        root.fill(&WHITE)?;
-        let (plot_area, legend_area) = root.split_horizontally(CHART_W - LEGEND_W);
-        let mut ymax = 0f64;
-        let mut ymin = 0f64;
-        for l in lines {
-            for p in &l.points {
-                ymax = ymax.max(p.1);
-                ymin = ymin.min(p.1);
-            }
-            for b in &l.band {
-                ymax = ymax.max(b.2);
-                ymin = ymin.min(b.1);
-            }
+    lines: &[Series],
+    legend: &[Entry],
+    integer: bool,
+) -> (String, Vec<SeriesInfo>) {
+    let (mut ymin, mut ymax) = (0f64, 0f64);
+    for l in lines {
+        for p in &l.points {
+            ymax = ymax.max(p.1);
+            ymin = ymin.min(p.1);
         }
-        let span = (ymax - ymin).max(1e-9);
-        let ytop = ymax + 0.08 * span;
-        let k = policies as f64;
-        let mut chart = ChartBuilder::on(&plot_area)
-            .caption(title, ("sans-serif", 18).into_font().color(&INK))
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(64)
-            .build_cartesian_2d(0.5f64..k + 0.5, ymin..ytop)?;
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .light_line_style(RGBColor(0xe6, 0xe6, 0xe6))
-            .bold_line_style(RGBColor(0xd0, 0xd0, 0xd0))
-            .x_labels(policies.min(30))
-            .x_label_formatter(&|x| {
-                if (x - x.round()).abs() < 1e-6 {
-                    format!("{}", x.round() as i64)
-                } else {
-                    String::new()
-                }
-            })
-            .x_desc("policy number")
-            .y_desc(y_desc)
-            .axis_desc_style(("sans-serif", 14))
-            .label_style(("sans-serif", 12))
-            .draw()?;
-
-        // Bands first, under the lines.
-        for l in lines.iter().filter(|l| l.kind == SeriesKind::Band) {
-            let mut poly: Vec<(f64, f64)> = l.band.iter().map(|b| (b.0, b.2)).collect();
-            poly.extend(l.band.iter().rev().map(|b| (b.0, b.1)));
-            chart.draw_series(std::iter::once(Polygon::new(
-                poly,
-                l.color.mix(0.18).filled(),
-            )))?;
+        for b in &l.band {
+            ymax = ymax.max(b.2);
+            ymin = ymin.min(b.1);
         }
-        for l in lines {
-            match l.kind {
-                SeriesKind::Band | SeriesKind::Path => {}
-                SeriesKind::Solid => {
-                    chart.draw_series(LineSeries::new(
-                        l.points.iter().copied(),
-                        l.color.stroke_width(2),
-                    ))?;
-                    chart.draw_series(l.points.iter().map(|&p| {
-                        EmptyElement::at(p) + Polygon::new(shape(l.marker, 3), l.color.filled())
-                    }))?;
-                }
-                SeriesKind::Dashed => {
-                    chart.draw_series(DashedLineSeries::new(
-                        l.points.iter().copied(),
-                        7,
-                        5,
-                        l.color.stroke_width(2),
-                    ))?;
-                }
-                SeriesKind::Markers => {
-                    chart.draw_series(l.points.iter().map(|&p| {
-                        EmptyElement::at(p)
-                            + PathElement::new(shape(l.marker, 5), l.color.stroke_width(2))
-                    }))?;
-                }
-            }
-            infos.push(SeriesInfo {
-                name: l.name.clone(),
-                kind: l.kind,
-                color: hex(l.color),
-                points: if l.kind == SeriesKind::Band {
-                    l.band.len()
-                } else {
-                    l.points.len()
-                },
-            });
-        }
-
-        // The legend, in pixel coordinates beside the plot.
-        let legend = legend_area.margin(40, 10, 4, 4);
-        for (i, l) in lines.iter().enumerate() {
-            let sample = match l.kind {
-                SeriesKind::Band => Sample::Band,
-                SeriesKind::Solid | SeriesKind::Path => Sample::LineMarker,
-                SeriesKind::Dashed => Sample::Dashed,
-                SeriesKind::Markers => Sample::Hollow,
-            };
-            legend_entry(&legend, i, sample, l.color, l.marker, &l.name)?;
-        }
-        root.present()?;
     }
-    Ok((svg, infos))
+    let chart = LineChart {
+        title,
+        x_desc: "policy number",
+        y_desc,
+        x: policy_axis(policies),
+        y: Axis::nice(ymin, ymax, integer, 6),
+        x_grid: false,
+        series: lines,
+        legend,
+    };
+    let infos = lines
+        .iter()
+        .map(|l| SeriesInfo {
+            name: l.name.clone(),
+            kind: l.kind,
+            color: l.color.hex(),
+            points: if l.kind == Kind::Band {
+                l.band.len()
+            } else {
+                l.points.len()
+            },
+        })
+        .collect();
+    (chart.svg(), infos)
 }
 
-fn entropy_figure(r: &Results) -> PlotResult<Figure> {
+fn entropy_figure(r: &Results) -> Drawn {
     let mut lines = measure_lines(r, "H_state", "H(S)", DARK, Marker::Circle);
     lines.extend(measure_lines(r, "H_action", "H(A)", MID, Marker::Triangle));
+    let legend = measure_legend(
+        r,
+        &[
+            ("H(S) state", DARK, Marker::Circle),
+            ("H(A) action", MID, Marker::Triangle),
+        ],
+    );
     let (svg, series) = policy_chart(
         "State and action entropy per policy",
         "entropy (bits)",
         r.summary.len(),
         &lines,
-    )?;
-    Ok(Figure {
-        file: "entropy.svg",
+        &legend,
+        false,
+    );
+    Drawn {
         title: "Figure 4a: state and action entropy".into(),
         caption: format!(
             "Plug-in entropy of the state H(S) and of the action H(A), in bits, for each policy of \
-             the learning trial frozen and run {} moves from the start pose: {} (the paper's \
-             Figure 4a).",
-            r.manifest.evaluation_moves,
+             the learning trial: {} (the paper's Figure 4a).",
             runs_phrase(r)
         ),
         svg,
         series,
-    })
+    }
 }
 
 fn runs_phrase(r: &Results) -> String {
@@ -291,18 +259,27 @@ fn runs_phrase(r: &Results) -> String {
     }
 }
 
-fn reward_entropy_figure(r: &Results) -> PlotResult<Figure> {
+fn reward_entropy_figure(r: &Results) -> Drawn {
     let mut lines = measure_lines(r, "H_R0", "H(R0)", DARK, Marker::Circle);
     lines.extend(measure_lines(r, "H_R1", "H(R1)", MID, Marker::Triangle));
     lines.extend(measure_lines(r, "H_R2", "H(R2)", LIGHT, Marker::Square));
+    let legend = measure_legend(
+        r,
+        &[
+            ("H(R0), 2 bins", DARK, Marker::Circle),
+            ("H(R1), 3 bins", MID, Marker::Triangle),
+            ("H(R2), 11 bins", LIGHT, Marker::Square),
+        ],
+    );
     let (svg, series) = policy_chart(
         "Reward entropy per policy under three binnings",
         "entropy (bits)",
         r.summary.len(),
         &lines,
-    )?;
-    Ok(Figure {
-        file: "reward-entropy.svg",
+        &legend,
+        false,
+    );
+    Drawn {
         title: "Figure 4b: reward entropy".into(),
         caption: format!(
             "Entropy of the reward in bits under the binnings R0 (0 · >0), R1 (0 · (0,2] · >2) \
@@ -311,19 +288,21 @@ fn reward_entropy_figure(r: &Results) -> PlotResult<Figure> {
         ),
         svg,
         series,
-    })
+    }
 }
 
-fn total_reward_figure(r: &Results) -> PlotResult<Figure> {
+fn total_reward_figure(r: &Results) -> Drawn {
     let lines = measure_lines(r, "total_reward", "total reward", DARK, Marker::Circle);
+    let legend = measure_legend(r, &[("total reward", DARK, Marker::Circle)]);
     let (svg, series) = policy_chart(
         "Total reward per policy",
         "total reward (points)",
         r.summary.len(),
         &lines,
-    )?;
-    Ok(Figure {
-        file: "total-reward.svg",
+        &legend,
+        true,
+    );
+    Drawn {
         title: "Figure 5: total reward".into(),
         caption: format!(
             "Total reward in points of a frozen run of {} moves, per policy: {} (the paper's \
@@ -333,10 +312,10 @@ fn total_reward_figure(r: &Results) -> PlotResult<Figure> {
         ),
         svg,
         series,
-    })
+    }
 }
 
-fn predicted_figure(r: &Results) -> PlotResult<Figure> {
+fn predicted_figure(r: &Results) -> Drawn {
     let mut lines = Vec::new();
     let mean_name = |l: &str| {
         if r.manifest.runs == 1 {
@@ -349,9 +328,9 @@ fn predicted_figure(r: &Results) -> PlotResult<Figure> {
         ("H_action", "H(A)", MID, Marker::Triangle, true),
         ("H_state", "H(S)", DARK, Marker::Circle, false),
     ] {
-        lines.push(Line {
+        lines.push(Series {
             name: mean_name(label),
-            kind: SeriesKind::Solid,
+            kind: Kind::Solid,
             color,
             marker: m,
             points: r
@@ -361,9 +340,9 @@ fn predicted_figure(r: &Results) -> PlotResult<Figure> {
                 .collect(),
             band: Vec::new(),
         });
-        lines.push(Line {
+        lines.push(Series {
             name: format!("predicted {label} (uniform states)"),
-            kind: SeriesKind::Dashed,
+            kind: Kind::Dashed,
             color,
             marker: m,
             points: r
@@ -381,14 +360,31 @@ fn predicted_figure(r: &Results) -> PlotResult<Figure> {
             band: Vec::new(),
         });
     }
+    let observed = if r.manifest.runs == 1 {
+        "observed (one run)".to_string()
+    } else {
+        format!("observed (mean of {} runs)", r.manifest.runs)
+    };
+    let legend = [
+        Entry::new("H(A) action", Kind::Solid, MID, Marker::Triangle),
+        Entry::new("H(S) state", Kind::Solid, DARK, Marker::Circle),
+        Entry::new(observed, Kind::Path, INK, Marker::Circle),
+        Entry::new(
+            "predicted (uniform states)",
+            Kind::Dashed,
+            INK,
+            Marker::Circle,
+        ),
+    ];
     let (svg, series) = policy_chart(
         "Observed and predicted entropy (uniformly met states)",
         "entropy (bits)",
         r.summary.len(),
         &lines,
-    )?;
-    Ok(Figure {
-        file: "predicted.svg",
+        &legend,
+        false,
+    );
+    Drawn {
         title: "Figure 6: observed against predicted entropy".into(),
         caption: "Observed action and state entropy (solid) against the entropy predicted if \
                   the states met in the learning trial were met uniformly (dashed): predicted \
@@ -397,13 +393,13 @@ fn predicted_figure(r: &Results) -> PlotResult<Figure> {
             .into(),
         svg,
         series,
-    })
+    }
 }
 
 /// Every figure of the report, in the paper's order: arena, states, entropy, reward
-/// entropy, total reward, predicted.
+/// entropy, total reward, predicted; each as SVG and PNG.
 pub fn all_figures(r: &Results) -> Result<Vec<Figure>, DrawError> {
-    type Maker = fn(&Results) -> PlotResult<Figure>;
+    type Maker = fn(&Results) -> Drawn;
     let makers: [(&'static str, Maker); 6] = [
         ("arena.svg", arena::arena_figure),
         ("states.svg", arena::states_figure),
@@ -414,6 +410,17 @@ pub fn all_figures(r: &Results) -> Result<Vec<Figure>, DrawError> {
     ];
     makers
         .iter()
-        .map(|(file, f)| f(r).map_err(|source| DrawError { file, source }))
+        .map(|&(file, f)| {
+            let d = f(r);
+            let png = svg_to_png(&d.svg).map_err(|source| DrawError { file, source })?;
+            Ok(Figure {
+                file,
+                title: d.title,
+                caption: d.caption,
+                svg: d.svg,
+                png,
+                series: d.series,
+            })
+        })
         .collect()
 }

@@ -59,20 +59,28 @@ h1{font-size:1.6em;margin-bottom:.2em}h2{margin-top:2em;border-bottom:1px solid 
 table{border-collapse:collapse;font-size:.88em;margin:.6em 0}
 th,td{border:1px solid #c8c8c8;padding:.25em .5em;text-align:center;white-space:nowrap}
 th{background:#f0f0f0}td.rand{color:#999}td.l{text-align:left;white-space:normal}
-.tables{display:flex;flex-wrap:wrap;gap:2em;align-items:flex-start}
-.tables>div{flex:0 1 auto;max-width:100%;overflow-x:auto}
+.tables{display:grid;grid-template-columns:minmax(0,1fr) minmax(0,1fr);gap:1.5em;align-items:start}
+.tables>div{min-width:0;overflow-x:auto}
+@media (max-width:900px){.tables{grid-template-columns:minmax(0,1fr)}}
 .sub{color:#777;font-size:.85em;display:block}
 figure{margin:1.5em 0;padding:.6em;border:1px solid #ddd;background:#fff}
 figure svg{max-width:100%;height:auto;display:block;margin:auto}
 figcaption{font-size:.92em;color:#333;margin-top:.4em}
 .holds{color:#0b6b2b;font-weight:600}.fails{color:#a11;font-weight:600}.na{color:#777;font-weight:600}
-.wide{overflow-x:auto;max-width:100%}
+.wide{overflow-x:auto;max-width:100%;border:1px solid #ddd;scrollbar-gutter:stable}
+.wide table{margin:0}.wide tr>:first-child{position:sticky;left:0;background:#fafafa;z-index:1}
+.wide thead tr>:first-child{background:#f0f0f0}
+td.spec{text-align:left;white-space:normal;min-width:14em;max-width:26em}td.spec code{word-break:break-word}
 .note{color:#555;font-size:.9em}code{background:#f4f4f4;padding:0 .2em}
 "#;
 
+/// `mean ± half-width` with `d` decimals, or the bare value when there is no interval (a
+/// single run).
 fn fmt_est(e: &Estimate, d: usize, first: bool) -> String {
-    let ci = e.ci95.map_or("–".to_string(), |h| format!("{h:.d$}"));
-    let mut s = format!("{:.d$} ± {ci}", e.mean);
+    let mut s = match e.ci95 {
+        Some(h) => format!("{:.d$} ± {h:.d$}", e.mean),
+        None => format!("{:.d$}", e.mean),
+    };
     if first {
         let _ = write!(s, "<span class=\"sub\">first run {:.d$}</span>", e.first);
     }
@@ -177,7 +185,7 @@ fn measures_table(r: &Results) -> String {
     for (_, l, _) in labels {
         let _ = write!(s, "<th>{l}</th>");
     }
-    s.push_str("<th>predicted H(A)</th><th>predicted H(S)</th><th class=\"l\">policy</th></tr></thead><tbody>");
+    s.push_str("<th>predicted H(A)</th><th>predicted H(S)</th><th class=\"l\">actions (state=action)</th></tr></thead><tbody>");
     let many = r.manifest.runs > 1;
     for row in &r.summary {
         let _ = write!(
@@ -195,7 +203,7 @@ fn measures_table(r: &Results) -> String {
         };
         let _ = write!(
             s,
-            "<td>{:.3}</td><td>{:.3}</td><td class=\"l\"><code>{}</code></td></tr>",
+            "<td>{:.3}</td><td>{:.3}</td><td class=\"spec\"><code>{}</code></td></tr>",
             row.predicted_h_action,
             row.predicted_h_state,
             esc(spec)
@@ -279,11 +287,11 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
     let _ = write!(
         h,
         "<h2 id=\"policies\">Table 1: the policy history</h2>\
-         <p>Left: this trial's successive greedy policies (<code>policies.csv</code>), with the \
+         <p>Left (above, on a narrow screen): this trial's successive greedy policies (<code>policies.csv</code>), with the \
          move at which each took effect, <code>T</code> (moves in effect) and its action in each \
          of the {} states met in the learning trial (the other states are RAND in every policy; \
          <code>policies.csv</code> has all 16). States are named by their dark sensors; RAND \
-         means a uniform draw over the five actions. Right: the paper's own Table 1, \
+         means a uniform draw over the five actions. Right (below): the paper's own Table 1, \
          transcribed: its states 1, 2, 3 are FL, FR, FL+FR (SPEC §2); the sensor meaning of its \
          states 4–8 is lost with its Figure 3, and its states 7 and 8 are not in its table \
          (always RAND); its first moves are the running sum of T.</p>\
@@ -300,15 +308,15 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
         h,
         "<h2 id=\"measures-h\">Measures per policy</h2><p>From <code>summary.csv</code>: each \
          policy frozen and run {} time{} for {} moves from the start pose; entropies in bits, \
-         total reward in points, as mean ± 95% half-width{}{}. Predicted entropies assume the \
+         total reward in points{}{}. Predicted entropies assume the \
          states met in the learning trial are met uniformly.</p>{}",
         m.runs,
         if m.runs == 1 { "" } else { "s" },
         m.evaluation_moves,
         if m.runs == 1 {
-            " (– : a single run has no interval)"
+            ": each cell is the value of the single run (the paper's protocol)"
         } else {
-            ""
+            ", as mean ± 95% half-width"
         },
         if m.runs > 1 {
             ", with the first run's value (the paper's protocol) below"
@@ -325,12 +333,13 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
         let _ = write!(
             h,
             "<figure id=\"fig-{id}\" data-file=\"figures/{}\">{}<figcaption><b>{}.</b> {} \
-             <span class=\"note\">(<code>figures/{}</code>)</span></figcaption></figure>",
+             <span class=\"note\">(<code>figures/{}</code>, <code>figures/{}</code>)</span></figcaption></figure>",
             f.file,
             inline_svg(&f.svg),
             esc(&f.title),
             esc(&f.caption),
-            f.file
+            f.file,
+            f.png_file()
         );
     }
 

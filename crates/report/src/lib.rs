@@ -4,7 +4,7 @@
 //! wrote (`entrobot reproduce --out DIR`).
 //!
 //! What it is for: reading the directory's CSV and JSON files ([`data::Results`]), drawing the
-//! paper's Figures 2–6 as SVG, laying out a self-contained `report.html` and a
+//! paper's Figures 2–6 as SVG and PNG, laying out a self-contained `report.html` and a
 //! self-contained `replay.html` that animates a recorded trajectory. [`render`] returns every
 //! file's bytes; the caller writes them (the command line stages them atomically).
 //!
@@ -17,9 +17,10 @@
 //! | module | role |
 //! | --- | --- |
 //! | [`data`] | reads a results directory into [`Results`] |
-//! | `chart` | the toolkit every figure shares: palette, markers, legends, inlining SVG |
+//! | `chart` | the toolkit every figure shares: an SVG writer, palette, markers, axes, line charts |
 //! | [`figures`] | the per-policy charts (Figures 4a, 4b, 5, 6) and [`figures::all_figures`] |
 //! | `arena` | Figures 2 and 3: the arena with the robot's paths, the 16 sensor states |
+//! | [`png`] | PNG copies of the SVGs, rendered with `resvg` and the shipped DejaVu Sans |
 //! | [`html`] | `report.html` |
 //! | [`replay`] | `replay.html`, the animated trajectory |
 //! | [`study`] | a study's or sweep's figures and `study.html` |
@@ -39,6 +40,7 @@
 //! let rendered = entrobot_report::render(dir.path()).unwrap();
 //! let names: Vec<String> = rendered.files.iter().map(|(p, _)| p.display().to_string()).collect();
 //! assert!(names.contains(&"figures/entropy.svg".to_string()));
+//! assert!(names.contains(&"figures/entropy.png".to_string()));
 //! assert!(names.contains(&"report.html".to_string()));
 //! assert_eq!(rendered.figures.len(), 6);
 //! ```
@@ -48,6 +50,7 @@ mod chart;
 pub mod data;
 pub mod figures;
 pub mod html;
+pub mod png;
 pub mod replay;
 pub mod study;
 
@@ -90,7 +93,8 @@ fn list(known: &[u32]) -> String {
 /// The files derived from a results directory, as paths relative to it and their bytes.
 #[derive(Debug, Clone)]
 pub struct Rendered {
-    /// `figures/*.svg`, `report.html` and `replay.html` (of the learning trial).
+    /// `figures/*.svg`, `figures/*.png`, `report.html` and `replay.html` (of the learning
+    /// trial).
     pub files: Vec<(PathBuf, Vec<u8>)>,
     /// The figures, with what they plot.
     pub figures: Vec<Figure>,
@@ -107,15 +111,12 @@ pub fn render(dir: &std::path::Path) -> Result<Rendered, ReportError> {
 /// already read.
 pub fn render_results(results: &Results) -> Result<Rendered, ReportError> {
     let figures = figures::all_figures(results)?;
-    let mut files: Vec<(PathBuf, Vec<u8>)> = figures
-        .iter()
-        .map(|f| {
-            (
-                PathBuf::from("figures").join(f.file),
-                f.svg.clone().into_bytes(),
-            )
-        })
-        .collect();
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+    for f in &figures {
+        let dir = PathBuf::from("figures");
+        files.push((dir.join(f.file), f.svg.clone().into_bytes()));
+        files.push((dir.join(f.png_file()), f.png.clone()));
+    }
     files.push((
         PathBuf::from("report.html"),
         html::report_html(results, &figures).into_bytes(),

@@ -1,7 +1,11 @@
 //! `replay.html`: one self-contained page that animates a recorded trajectory (the learning
 //! trial from `learning.csv`, or the first evaluation run of a policy from
-//! `trajectories.csv`) on a canvas, to scale, with play/pause, stepping, speed, a scrub bar
-//! and keyboard shortcuts.
+//! `trajectories.csv`) on a canvas, to scale: the robot drawn from the simulator's
+//! [`entrobot_sim::Body`], a map of the centre's visits so far and a trail of the last
+//! [`TRAIL`] moves fading with age (readable at 100 000 moves), a legend, the result of the
+//! last move, the policy table in its own scroll box that keeps the current policy in view,
+//! play/pause (from the start again at the end), stepping, speed, a scrub bar and keyboard
+//! shortcuts.
 //!
 //! The trajectory is embedded compactly: per move, the pose quantised (x, y to 0.01 cm,
 //! heading to 0.001 rad), delta-encoded, the state, action and explore flag in one byte, the
@@ -9,7 +13,7 @@
 //! delta-encoded — all as zigzag LEB128 varints, base64. A trajectory of 100 000 moves takes
 //! about 1–2 MB.
 
-use entrobot_sim::SensorState;
+use entrobot_sim::{Body, SensorState};
 use serde_json::json;
 
 use crate::ReportError;
@@ -26,6 +30,9 @@ pub enum ReplaySource {
 }
 
 const TEMPLATE: &str = include_str!("replay_template.html");
+
+/// Moves of the recent trail drawn strong over the map of visits.
+pub const TRAIL: usize = 40;
 
 /// Quantisation of the embedded data: units per cm, per radian, per point.
 pub const XY_SCALE: f64 = 100.0;
@@ -131,14 +138,20 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
         seen[s.state as usize] = true;
     }
     let table_states: Vec<usize> = (0..16).filter(|&s| seen[s]).collect();
+    let body = Body::of(&m.world);
     let meta = json!({
         "title": title,
         "kind": kind,
         "n": moves.len(),
         "first_t": moves.first().map_or(0, |m| m.t),
         "arena": [m.world.arena_width, m.world.arena_height],
-        "robot": m.world.robot_width,
-        "inset": m.world.sensor_inset,
+        "body": {
+            "side": body.side,
+            "corners": body.corners(),
+            "sensors": body.sensors(),
+            "front": body.front(),
+        },
+        "trail": TRAIL,
         "states": SensorState::all().map(|s| s.name()).collect::<Vec<_>>(),
         "actions": ACTION_LETTERS,
         "table_states": table_states,
@@ -153,6 +166,7 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
     let data = base64(&encode_moves(moves));
     Ok(TEMPLATE
         .replacen("{{TITLE}}", &esc(&title), 2)
+        .replacen("{{TRAIL}}", &TRAIL.to_string(), 1)
         .replacen("{{META}}", &meta, 1)
         .replacen("{{DATA}}", &data, 1))
 }

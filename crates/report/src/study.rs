@@ -8,10 +8,10 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use plotters::prelude::*;
-
-use crate::chart::{INK, Marker, PALETTE, PlotError, Sample, inline_svg, legend_entry};
+use crate::chart::{Axis, Entry, LineChart, Marker, PALETTE, Series, SeriesKind, inline_svg};
+use crate::figures::png_name;
 use crate::html::esc;
+use crate::png::{PngError, svg_to_png};
 
 /// A failure to read a study or sweep directory or to draw its figures.
 #[derive(Debug, thiserror::Error)]
@@ -40,13 +40,13 @@ pub enum StudyReportError {
         /// The JSON parser's error (with its line).
         source: serde_json::Error,
     },
-    /// A figure could not be drawn.
-    #[error("cannot draw {title}: {source}")]
+    /// A figure could not be rendered as PNG.
+    #[error("cannot draw figures/{file}: {source}")]
     Draw {
-        /// The figure's title.
-        title: String,
-        /// plotters' error.
-        source: PlotError,
+        /// The figure's SVG file.
+        file: &'static str,
+        /// The renderer's error.
+        source: PngError,
     },
 }
 
@@ -92,104 +92,126 @@ fn num(row: &BTreeMap<String, String>, key: &str) -> Option<f64> {
 
 /// A series: name, `(x, mean, low, high)` points (low/high equal to the mean when there is no
 /// interval).
-struct Series {
+struct Curve {
     name: String,
     points: Vec<(f64, f64, f64, f64)>,
 }
 
-/// A chart of series with bands (`bands`) or error bars, with a legend.
-fn chart(title: &str, x_desc: &str, y_desc: &str, series: &[Series], bands: bool) -> Res<String> {
-    let e = |source| StudyReportError::Draw {
-        title: title.to_string(),
-        source,
-    };
-    let (w, h, legend_w) = (820u32, 440u32, 230u32);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(e)?;
-        let (plot, legend) = root.split_horizontally(w - legend_w);
-        let all = series.iter().flat_map(|s| s.points.iter());
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for &(x, _, lo, hi) in all {
-            x0 = x0.min(x);
-            x1 = x1.max(x);
-            y0 = y0.min(lo);
-            y1 = y1.max(hi);
-        }
-        if x0 > x1 {
-            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
-        }
-        let (xs, ys) = ((x1 - x0).max(1e-9), (y1 - y0).max(1e-9));
-        let mut c = ChartBuilder::on(&plot)
-            .caption(title, ("sans-serif", 18).into_font().color(&INK))
-            .margin(12)
-            .x_label_area_size(44)
-            .y_label_area_size(64)
-            .build_cartesian_2d(
-                x0 - 0.03 * xs..x1 + 0.03 * xs,
-                y0 - 0.08 * ys..y1 + 0.08 * ys,
-            )
-            .map_err(e)?;
-        c.configure_mesh()
-            .light_line_style(RGBColor(0xe6, 0xe6, 0xe6))
-            .bold_line_style(RGBColor(0xd0, 0xd0, 0xd0))
-            .x_desc(x_desc)
-            .y_desc(y_desc)
-            .axis_desc_style(("sans-serif", 14))
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(e)?;
-        for (i, s) in series.iter().enumerate() {
-            let col = PALETTE[i % PALETTE.len()];
-            if bands {
-                let mut poly: Vec<(f64, f64)> = s.points.iter().map(|p| (p.0, p.3)).collect();
-                poly.extend(s.points.iter().rev().map(|p| (p.0, p.2)));
-                c.draw_series(std::iter::once(Polygon::new(poly, col.mix(0.18).filled())))
-                    .map_err(e)?;
-            } else {
-                c.draw_series(s.points.iter().map(|&(x, _, lo, hi)| {
-                    PathElement::new(vec![(x, lo), (x, hi)], col.stroke_width(2))
-                }))
-                .map_err(e)?;
-            }
-            c.draw_series(LineSeries::new(
-                s.points.iter().map(|p| (p.0, p.1)),
-                col.stroke_width(2),
-            ))
-            .map_err(e)?;
-            if !bands {
-                c.draw_series(
-                    s.points
-                        .iter()
-                        .map(|p| Circle::new((p.0, p.1), 4, col.filled())),
-                )
-                .map_err(e)?;
-            }
-        }
-        let legend = legend.margin(40, 10, 4, 4);
-        for (i, s) in series.iter().enumerate() {
-            let col = PALETTE[i % PALETTE.len()];
-            legend_entry(&legend, i, Sample::BandLine, col, Marker::Circle, &s.name).map_err(e)?;
-        }
-        root.present().map_err(e)?;
+/// The kind of axis a chart's quantity needs.
+#[derive(Clone, Copy)]
+struct Scale {
+    /// Whole-number ticks (moves, points).
+    integer: bool,
+    /// The axis starts at 0 (or below, for negative data).
+    from_zero: bool,
+}
+
+const REAL: Scale = Scale {
+    integer: false,
+    from_zero: false,
+};
+
+/// A chart of curves with bands (`bands`) or error bars, with a legend inside the plot.
+fn chart(
+    title: &str,
+    (x_desc, xs): (&str, Scale),
+    (y_desc, ys): (&str, Scale),
+    curves: &[Curve],
+    bands: bool,
+) -> String {
+    let all = curves.iter().flat_map(|s| s.points.iter());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for &(x, _, lo, hi) in all {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(lo);
+        y1 = y1.max(hi);
     }
-    Ok(svg)
+    if x0 > x1 {
+        (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    if xs.from_zero {
+        x0 = x0.min(0.0);
+    }
+    if ys.from_zero {
+        y0 = y0.min(0.0);
+    }
+    let markers = [
+        Marker::Circle,
+        Marker::Triangle,
+        Marker::Square,
+        Marker::Circle,
+    ];
+    let kind = if bands {
+        SeriesKind::BandLine
+    } else {
+        SeriesKind::ErrorBars
+    };
+    let series: Vec<Series> = curves
+        .iter()
+        .enumerate()
+        .map(|(i, c)| Series {
+            name: c.name.clone(),
+            kind,
+            color: PALETTE[i % PALETTE.len()],
+            marker: markers[i % markers.len()],
+            points: c.points.iter().map(|p| (p.0, p.1)).collect(),
+            band: c.points.iter().map(|p| (p.0, p.2, p.3)).collect(),
+        })
+        .collect();
+    let legend: Vec<Entry> = series
+        .iter()
+        .map(|s| Entry::new(s.name.clone(), s.kind, s.color, s.marker))
+        .collect();
+    LineChart {
+        title,
+        x_desc,
+        y_desc,
+        x: Axis::nice(x0, x1, xs.integer, 8),
+        y: Axis::nice(y0, y1, ys.integer, 6),
+        x_grid: true,
+        series: &series,
+        legend: &legend,
+    }
+    .svg()
 }
 
 /// A figure of a study or sweep.
 #[derive(Debug, Clone)]
 pub struct StudyFigure {
-    /// Its file under `figures/`.
+    /// Its SVG's file under `figures/` (the PNG's is the same with `.png`).
     pub file: &'static str,
     /// What it shows.
     pub caption: String,
     /// The SVG document.
     pub svg: String,
+    /// The same figure as PNG.
+    pub png: Vec<u8>,
+}
+
+impl StudyFigure {
+    fn new(file: &'static str, caption: String, svg: String) -> Res<StudyFigure> {
+        let png = svg_to_png(&svg).map_err(|source| StudyReportError::Draw { file, source })?;
+        Ok(StudyFigure {
+            file,
+            caption,
+            svg,
+            png,
+        })
+    }
+
+    /// The SVG and the PNG, as paths under the directory with their bytes.
+    fn files(self) -> [(PathBuf, Vec<u8>); 2] {
+        let dir = PathBuf::from("figures");
+        [
+            (dir.join(png_name(self.file)), self.png),
+            (dir.join(self.file), self.svg.into_bytes()),
+        ]
+    }
 }
 
 /// The learning-time series of `measure` from `by_time.csv` rows (checkpoints only).
-fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> Series {
+fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> Curve {
     let points = rows
         .iter()
         .filter(|r| r.get("measure").map(String::as_str) == Some(measure))
@@ -204,7 +226,7 @@ fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> 
             ))
         })
         .collect();
-    Series {
+    Curve {
         name: name.to_string(),
         points,
     }
@@ -226,33 +248,43 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
     ]
     .map(|(k, n)| time_series(&rows, k, n));
     let reward = [time_series(&rows, "total_reward", "total reward")];
+    let moves = Scale {
+        integer: true,
+        from_zero: true,
+    };
     Ok(vec![
-        StudyFigure {
-            file: "study_entropy.svg",
-            caption: format!(
+        StudyFigure::new(
+            "study_entropy.svg",
+            format!(
                 "Entropy of the policy in effect at move t of learning (every 10 moves), mean over {trials} trials with its 95% confidence band; each trial's policy is evaluated by frozen runs."
             ),
-            svg: chart(
+            chart(
                 "Entropy against learning time",
-                "learning move t",
-                "entropy (bits)",
+                ("learning move t", moves),
+                (
+                    "entropy (bits)",
+                    Scale {
+                        integer: false,
+                        from_zero: true,
+                    },
+                ),
                 &entropy,
                 true,
-            )?,
-        },
-        StudyFigure {
-            file: "study_reward.svg",
-            caption: format!(
+            ),
+        )?,
+        StudyFigure::new(
+            "study_reward.svg",
+            format!(
                 "Total reward over a frozen run of the policy in effect at move t, mean over {trials} trials with its 95% confidence band."
             ),
-            svg: chart(
+            chart(
                 "Total reward against learning time",
-                "learning move t",
-                "total reward (points)",
+                ("learning move t", moves),
+                ("total reward (points)", moves),
                 &reward,
                 true,
-            )?,
-        },
+            ),
+        )?,
     ])
 }
 
@@ -319,10 +351,8 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
         "<h2>Summary</h2>\n<pre>{}</pre>\n</body></html>\n",
         esc(&summary)
     );
-    let mut files: Vec<(PathBuf, Vec<u8>)> = figures
-        .into_iter()
-        .map(|f| (PathBuf::from("figures").join(f.file), f.svg.into_bytes()))
-        .collect();
+    let mut files: Vec<(PathBuf, Vec<u8>)> =
+        figures.into_iter().flat_map(StudyFigure::files).collect();
     files.push((PathBuf::from("study.html"), h.into_bytes()));
     Ok(files)
 }
@@ -381,11 +411,11 @@ pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
             num(r, &hi).unwrap_or(m),
         ));
     }
-    let series: Vec<Series> = groups
+    let series: Vec<Curve> = groups
         .into_iter()
         .map(|(name, mut points)| {
             points.sort_by(|a, b| a.0.total_cmp(&b.0));
-            Series {
+            Curve {
                 name: if name.is_empty() {
                     measure.to_string()
                 } else {
@@ -400,6 +430,21 @@ pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
     } else {
         measure.to_string()
     };
-    let svg = chart(&format!("{measure} against {x}"), x, &y, &series, false)?;
-    Ok(vec![(PathBuf::from("figures/sweep.svg"), svg.into_bytes())])
+    let y_scale = Scale {
+        integer: false,
+        from_zero: is_finding || measure.contains("H_") || measure.contains("reward"),
+    };
+    let svg = chart(
+        &format!("{measure} against {x}"),
+        (x, REAL),
+        (&y, y_scale),
+        &series,
+        false,
+    );
+    let fig = StudyFigure::new(
+        "sweep.svg",
+        format!("{measure} against {x}, with 95% intervals"),
+        svg,
+    )?;
+    Ok(fig.files().to_vec())
 }

@@ -42,10 +42,11 @@ fn attr<'a>(n: &roxmltree::Node<'a, 'a>, a: &str) -> &'a str {
     n.attribute(a).unwrap_or("")
 }
 
-/// Polylines of `color` whose point count is `points`.
+/// Solid polylines (no dashes) of `color` whose point count is `points`.
 fn polylines(doc: &roxmltree::Document, color: &str, points: usize) -> usize {
     doc.descendants()
         .filter(|n| n.has_tag_name("polyline") && attr(n, "stroke") == color)
+        .filter(|n| n.attribute("stroke-dasharray").is_none())
         .filter(|n| attr(n, "points").split_whitespace().count() == points)
         .count()
 }
@@ -57,7 +58,33 @@ fn texts(doc: &roxmltree::Document) -> Vec<String> {
         .collect()
 }
 
-fn check_chart(f: &Figure, k: usize) {
+/// Markers of `color`: circles and polygons, hollow (`fill="none"`, stroked) or filled.
+fn markers<'a>(
+    doc: &'a roxmltree::Document<'a>,
+    color: &str,
+    hollow: bool,
+) -> Vec<roxmltree::Node<'a, 'a>> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("circle") || n.has_tag_name("polygon"))
+        .filter(|n| {
+            if hollow {
+                attr(n, "fill") == "none" && attr(n, "stroke") == color
+            } else {
+                attr(n, "fill") == color && n.attribute("fill-opacity").is_none()
+            }
+        })
+        .collect()
+}
+
+/// The numeric tick labels of a chart.
+fn tick_labels(doc: &roxmltree::Document) -> Vec<String> {
+    texts(doc)
+        .into_iter()
+        .filter(|t| t.parse::<f64>().is_ok())
+        .collect()
+}
+
+fn check_chart(f: &Figure, k: usize, legend: &[&str]) {
     let doc = roxmltree::Document::parse(&f.svg)
         .unwrap_or_else(|e| panic!("{} is not well-formed XML: {e}", f.file));
     assert_eq!(doc.root_element().tag_name().name(), "svg");
@@ -74,40 +101,78 @@ fn check_chart(f: &Figure, k: usize) {
         "{}: no y unit",
         f.file
     );
+    for name in legend {
+        assert!(
+            texts.iter().any(|t| t == name),
+            "{}: the legend does not name {name}: {texts:?}",
+            f.file
+        );
+    }
+    // The x axis counts policies: 1, 2, …, k, integers.
+    for i in 1..=k {
+        assert!(texts.contains(&i.to_string()), "{}: no tick {i}", f.file);
+    }
+    // A light major grid only: one horizontal gridline per y tick (no minor lines).
+    let grid = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("line") && attr(n, "stroke") == "#E4E4E4")
+        .count();
+    let labels = tick_labels(&doc);
+    assert!(
+        grid >= 3 && grid <= labels.len() - k,
+        "{}: {grid} gridlines for {} y ticks",
+        f.file,
+        labels.len() - k
+    );
+    // The legend is inside the plot, not in a column beside it: its box is narrower than a
+    // third of the chart.
+    let legend_box = doc
+        .descendants()
+        .find(|n| n.has_tag_name("rect") && attr(n, "stroke") == "#BBBBBB")
+        .unwrap_or_else(|| panic!("{}: no legend box", f.file));
+    let w: f64 = attr(&legend_box, "width").parse().unwrap();
+    assert!(w < 760.0 / 3.0, "{}: legend {w} px wide", f.file);
     for s in &f.series {
         assert_eq!(
             s.points, k,
             "{}: {} has {} points",
             f.file, s.name, s.points
         );
-        assert!(
-            texts.contains(&s.name),
-            "{}: the legend does not name {}",
-            f.file,
-            s.name
-        );
         match s.kind {
-            // One line of k points in the plot (the legend's sample has 2).
-            SeriesKind::Solid => assert_eq!(
-                polylines(&doc, &s.color, k),
-                1,
-                "{}: {} line",
-                f.file,
-                s.name
-            ),
-            // k hollow markers in the plot plus one in the legend (12-gons for circles, 4-gons
-            // for triangles, 5-gons for squares).
+            // One line of k points with a filled marker at each (the legend's are single).
+            SeriesKind::Solid => {
+                assert_eq!(
+                    polylines(&doc, &s.color, k),
+                    1,
+                    "{}: {} line",
+                    f.file,
+                    s.name
+                );
+                let m = markers(&doc, &s.color, false);
+                assert!(
+                    m.len() >= k,
+                    "{}: {} has {} markers",
+                    f.file,
+                    s.name,
+                    m.len()
+                );
+            }
+            // k hollow markers: true circles and triangles at sub-pixel positions.
             SeriesKind::Markers => {
-                let n = doc
-                    .descendants()
-                    .filter(|n| {
-                        n.has_tag_name("polyline")
-                            && attr(n, "stroke") == s.color
-                            && attr(n, "points").split_whitespace().count() != k
-                            && attr(n, "points").split_whitespace().count() > 3
-                    })
-                    .count();
-                assert!(n > k, "{}: {} has {n} markers", f.file, s.name);
+                let m = markers(&doc, &s.color, true);
+                assert!(
+                    m.len() >= k,
+                    "{}: {} has {} markers",
+                    f.file,
+                    s.name,
+                    m.len()
+                );
+                for n in &m {
+                    if n.has_tag_name("polygon") {
+                        let c = attr(n, "points").split_whitespace().count();
+                        assert!(c == 3 || c == 4, "{}: a marker of {c} points", f.file);
+                    }
+                }
             }
             SeriesKind::Band => {
                 let n = doc
@@ -123,13 +188,47 @@ fn check_chart(f: &Figure, k: usize) {
             SeriesKind::Dashed => {
                 let n = doc
                     .descendants()
-                    .filter(|n| n.has_tag_name("polyline") && attr(n, "stroke") == s.color)
+                    .filter(|n| {
+                        n.has_tag_name("polyline")
+                            && attr(n, "stroke") == s.color
+                            && n.attribute("stroke-dasharray").is_some()
+                            && attr(n, "points").split_whitespace().count() == k
+                    })
                     .count();
-                assert!(n >= k, "{}: {} has {n} dashes", f.file, s.name);
+                assert_eq!(n, 1, "{}: {} dashed line", f.file, s.name);
             }
-            SeriesKind::Path => unreachable!(),
+            other => panic!("{}: a policy chart with a {other:?} series", f.file),
         }
     }
+}
+
+/// The PNG beside an SVG: twice its pixel size, and with text drawn (the same SVG without
+/// its text elements renders differently in many pixels, so the shipped font was used).
+fn check_png(f: &Figure) {
+    let png = &f.png;
+    assert_eq!(&png[1..4], b"PNG", "{}", f.file);
+    let be = |i: usize| u32::from_be_bytes(png[i..i + 4].try_into().unwrap());
+    let (w, h) = (be(16), be(20));
+    let doc = roxmltree::Document::parse(&f.svg).unwrap();
+    let sw: f64 = attr(&doc.root_element(), "width").parse().unwrap();
+    let sh: f64 = attr(&doc.root_element(), "height").parse().unwrap();
+    assert_eq!((w, h), ((2.0 * sw) as u32, (2.0 * sh) as u32), "{}", f.file);
+    let without: String = f
+        .svg
+        .lines()
+        .filter(|l| !l.starts_with("<text"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let bare = entrobot_report::png::svg_to_png(&without).unwrap();
+    let a = resvg::tiny_skia::Pixmap::decode_png(png).unwrap();
+    let b = resvg::tiny_skia::Pixmap::decode_png(&bare).unwrap();
+    let differ = a
+        .pixels()
+        .iter()
+        .zip(b.pixels())
+        .filter(|(p, q)| p != q)
+        .count();
+    assert!(differ > 2_000, "{}: only {differ} pixels of text", f.file);
 }
 
 #[test]
@@ -155,6 +254,12 @@ fn every_figure_report_and_replay_from_a_real_directory() {
         "figures/reward-entropy.svg",
         "figures/total-reward.svg",
         "figures/predicted.svg",
+        "figures/arena.png",
+        "figures/states.png",
+        "figures/entropy.png",
+        "figures/reward-entropy.png",
+        "figures/total-reward.png",
+        "figures/predicted.png",
         "report.html",
         "replay.html",
     ] {
@@ -181,13 +286,31 @@ fn every_figure_report_and_replay_from_a_real_directory() {
             .count(),
         2
     );
-    check_chart(e, k);
+    let styles = ["mean of 20 runs, 95% interval", "first run"];
+    check_chart(
+        e,
+        k,
+        &[&["H(S) state", "H(A) action"][..], &styles].concat(),
+    );
     let re = fig("reward-entropy.svg");
     assert_eq!(re.series.len(), 9);
-    check_chart(re, k);
+    check_chart(
+        re,
+        k,
+        &[
+            &["H(R0), 2 bins", "H(R1), 3 bins", "H(R2), 11 bins"][..],
+            &styles,
+        ]
+        .concat(),
+    );
     let tr = fig("total-reward.svg");
     assert_eq!(tr.series.len(), 3);
-    check_chart(tr, k);
+    check_chart(tr, k, &[&["total reward"][..], &styles].concat());
+    // Total reward is a whole number of points: integer ticks, from 0.
+    let doc = roxmltree::Document::parse(&tr.svg).unwrap();
+    let labels = tick_labels(&doc);
+    assert!(labels.iter().all(|t| !t.contains('.')), "{labels:?}");
+    assert!(labels.iter().any(|t| t == "0"), "{labels:?}");
     let pr = fig("predicted.svg");
     assert_eq!(pr.series.len(), 4);
     assert_eq!(
@@ -197,7 +320,14 @@ fn every_figure_report_and_replay_from_a_real_directory() {
             .count(),
         2
     );
-    check_chart(pr, k);
+    check_chart(
+        pr,
+        k,
+        &["observed (mean of 20 runs)", "predicted (uniform states)"],
+    );
+    for f in &out.figures {
+        check_png(f);
+    }
 
     // arena: one path per policy with every move of its first run.
     let a = fig("arena.svg");
@@ -209,12 +339,37 @@ fn every_figure_report_and_replay_from_a_real_directory() {
     // Every run has the same length: one path of that many points per panel.
     let len = r.trajectories[0].1.len();
     assert_eq!(polylines(&doc, &a.series[0].color, len), k);
-    // Start and end robot bodies (closed 5-point outlines), two per panel.
+    // Start and end robot bodies (4-corner outlines), two per panel.
     let bodies = doc
         .descendants()
-        .filter(|n| n.has_tag_name("polyline") && attr(n, "points").split_whitespace().count() == 5)
+        .filter(|n| {
+            n.has_tag_name("polygon")
+                && attr(n, "fill") == "none"
+                && attr(n, "points").split_whitespace().count() == 4
+        })
         .count();
-    assert_eq!(bodies, 2 * k);
+    assert_eq!(bodies, 2 * k + 2, "two per panel and two in the legend");
+    // Four sensors per body, true circles at sub-pixel positions.
+    let sensors: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle") && attr(n, "r") == "3")
+        .collect();
+    assert_eq!(sensors.len(), 8 * k);
+    assert!(sensors.iter().any(|n| attr(n, "cx").contains('.')));
+    // Integer cm ticks; every panel clear of the figure's edge.
+    let labels = tick_labels(&doc);
+    assert!(labels.iter().all(|t| !t.contains('.')), "{labels:?}");
+    for n in doc.descendants().filter(|n| n.has_tag_name("rect")) {
+        let x: f64 = attr(&n, "x").parse().unwrap();
+        let y: f64 = attr(&n, "y").parse().unwrap();
+        let w: f64 = attr(&n, "width").parse().unwrap();
+        if w < 500.0 {
+            assert!(
+                x >= 10.0 && y >= 10.0,
+                "a panel at {x}, {y} touches the edge"
+            );
+        }
+    }
     // The arena's white area is to scale: width / height = 100 / 126.3.
     let white: Vec<(f64, f64)> = doc
         .descendants()
@@ -268,7 +423,7 @@ fn every_figure_report_and_replay_from_a_real_directory() {
 }
 
 #[test]
-fn a_single_run_draws_no_bands_and_shows_dashes() {
+fn a_single_run_draws_no_bands_and_shows_bare_values() {
     let dir = results_dir(1);
     let r = Results::read(dir.path()).unwrap();
     assert!(r.single_run());
@@ -287,7 +442,7 @@ fn a_single_run_draws_no_bands_and_shows_dashes() {
         .find(|f| f.file == "entropy.svg")
         .unwrap();
     assert_eq!(e.series.len(), 2);
-    check_chart(e, r.policies.len());
+    check_chart(e, r.policies.len(), &["H(S) state", "one run per policy"]);
     let html = String::from_utf8(
         out.files
             .iter()
@@ -297,7 +452,11 @@ fn a_single_run_draws_no_bands_and_shows_dashes() {
             .clone(),
     )
     .unwrap();
-    assert!(html.contains("± –"));
+    // One run: bare values, no "± –".
+    assert!(!html.contains("± –"));
+    let measures = &html[html.find("id=\"measures\"").unwrap()..];
+    let measures = &measures[..measures.find("</table>").unwrap()];
+    assert!(!measures.contains('±'), "{measures}");
 }
 
 #[test]
