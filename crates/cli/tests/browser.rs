@@ -523,8 +523,8 @@ fn check_replay(s: &Session, results: &Path, artefacts: &Path) {
     // Play at the end starts again from the first move.
     s.click("#play");
     assert_eq!(s.js("return document.body.dataset.playing;"), "1");
-    let again = s.moves();
     s.click("#play");
+    let again = s.moves();
     assert!(again < 100, "Play at the end went to move {again}");
     s.js("document.activeElement.blur(); return 0;");
     s.key("\u{E011}"); // Home
@@ -606,9 +606,8 @@ fn check_long_replay(s: &Session, dir: &Path, artefacts: &Path) {
         (json!(true), json!(true)),
         "{v}"
     );
-    if v["policies"].as_u64().unwrap() > 15 {
-        assert!(v["inner"].as_f64() > v["outer"].as_f64(), "{v}");
-    }
+    // However wide the table (23 policies here), its box is no wider than the page.
+    assert!(v["outer"].as_f64() <= v["win"].as_f64(), "{v}");
     // At the last of 100 000 moves the arena is still readable: visits are shaded in many
     // tones (a heat map), not one solid colour.
     let tones = s.js(
