@@ -47,7 +47,7 @@ pub mod rollout;
 pub mod seeding;
 pub mod world;
 
-pub use body::body_corners;
+pub use body::{Body, body_corners};
 pub use env::{Environment, Step};
 pub use learn::{
     AnyLearner, DEFAULT_EPSILON, DEFAULT_GAMMA, DEFAULT_TD_ALPHA, ExplorationKind, Explorer,
