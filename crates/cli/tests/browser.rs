@@ -532,14 +532,34 @@ fn check_replay(s: &Session, results: &Path, artefacts: &Path) {
 
     // The play button advances data-move; faster at a higher speed.
     s.click("#play");
+    assert_eq!(
+        s.js("return document.body.dataset.playing;"),
+        "1",
+        "10 moves/s: not playing"
+    );
     std::thread::sleep(Duration::from_millis(700));
     s.click("#play");
+    assert_eq!(
+        s.js("return document.body.dataset.playing;"),
+        "0",
+        "10 moves/s: not paused"
+    );
     let slow = s.moves();
     assert!(slow >= 2, "play advanced only to {slow}");
     s.js("const e = document.getElementById('speed'); e.value = '500'; e.dispatchEvent(new Event('change')); return 0;");
     s.click("#play");
+    assert_eq!(
+        s.js("return document.body.dataset.playing;"),
+        "1",
+        "500 moves/s: not playing"
+    );
     std::thread::sleep(Duration::from_millis(700));
     s.click("#play");
+    assert_eq!(
+        s.js("return document.body.dataset.playing;"),
+        "0",
+        "500 moves/s: not paused"
+    );
     let fast = s.moves();
     assert!(fast - slow > 50, "500 moves/s advanced {slow} -> {fast}");
 
