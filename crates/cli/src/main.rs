@@ -3,6 +3,7 @@
 //! Every error is printed as one line on stderr and exits with code 2; nothing is written
 //! when the input is bad.
 
+mod flags;
 mod report_cmd;
 mod study_cmd;
 
@@ -15,14 +16,14 @@ use anyhow::{Context, Result};
 use clap::{Args, Parser, Subcommand};
 use entrobot_info::Estimator;
 use entrobot_lab::analysis;
-use entrobot_lab::config::{ExperimentConfig, learner_section};
+use entrobot_lab::config::learner_section;
 use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
-use entrobot_lab::measures::Measure;
 use entrobot_lab::output::{Invocation, write_reproduction};
 use entrobot_lab::tables;
 use entrobot_sim::{LearnerKind, LearnerParams, Policy, SensorState};
-use serde_json::{Map, Value, json};
+use flags::{ConfigFile, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, parse_learner};
+use serde_json::json;
 
 /// entrobot: does learning imply a decrease in the entropy of behaviour?
 ///
@@ -62,47 +63,15 @@ enum Command {
 }
 
 #[derive(Args, Debug)]
-struct ConfigFile {
-    /// A TOML configuration file (see `entrobot config`); flags override it.
-    #[arg(long, value_name = "FILE")]
-    config: Option<PathBuf>,
-}
-
-#[derive(Args, Debug)]
-pub(crate) struct LearnerFlag {
-    /// The learner: paper, monte-carlo, q-learning, sarsa or expected-sarsa (its keys come from the
-    /// configuration's `[learner]` section; see `entrobot config --learner NAME`).
-    #[arg(long, value_name = "NAME", value_parser = parse_learner)]
-    pub(crate) learner: Option<LearnerKind>,
-}
-
-impl LearnerFlag {
-    pub(crate) fn apply(&self, config: &mut ExperimentConfig) {
-        if let Some(kind) = self.learner {
-            config.learner.kind = kind;
-        }
-    }
-}
-
-fn parse_learner(name: &str) -> Result<LearnerKind, String> {
-    LearnerKind::from_name(name).ok_or_else(|| {
-        let names: Vec<&str> = LearnerKind::ALL.iter().map(|k| k.name()).collect();
-        format!("unknown learner `{name}`: use one of {}", names.join(", "))
-    })
-}
-
-#[derive(Args, Debug)]
 struct ReproduceArgs {
     #[command(flatten)]
     config: ConfigFile,
     #[command(flatten)]
     learner: LearnerFlag,
-    /// Master seed.
-    #[arg(long)]
-    seed: Option<u64>,
-    /// Frozen evaluation runs per policy (1 is the paper's protocol).
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
-    runs: Option<u64>,
+    #[command(flatten)]
+    seed: SeedFlag,
+    #[command(flatten)]
+    runs: RunsFlag,
     /// The learning trial's index: its random streams (trial i of a study with this seed).
     #[arg(long, default_value_t = 0)]
     trial: u64,
@@ -121,15 +90,13 @@ struct LearnArgs {
     config: ConfigFile,
     #[command(flatten)]
     learner: LearnerFlag,
-    /// Master seed.
-    #[arg(long)]
-    seed: Option<u64>,
-    /// Moves in the learning trial.
+    #[command(flatten)]
+    seed: SeedFlag,
+    /// Moves in the learning trial [default: learning.moves of --config, else 502].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     moves: Option<u64>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    json: JsonFlag,
 }
 
 #[derive(Args, Debug)]
@@ -141,18 +108,15 @@ struct EvaluateArgs {
     /// Example: 0=F,1=R,2=L,3=A,FR+RR=L
     #[arg(long, value_name = "SPEC")]
     policy: String,
-    /// Frozen runs.
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
-    runs: Option<u64>,
-    /// Moves per run.
+    #[command(flatten)]
+    runs: RunsFlag,
+    /// Moves per run [default: evaluation.moves of --config, else 200].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     moves: Option<u64>,
-    /// Master seed.
-    #[arg(long)]
-    seed: Option<u64>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    seed: SeedFlag,
+    #[command(flatten)]
+    json: JsonFlag,
 }
 
 #[derive(Args, Debug)]
@@ -177,9 +141,8 @@ struct BenchArgs {
     /// Moves per learning trial (trials 0, 1, … are run until --moves moves were learned).
     #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
     learning_moves: u64,
-    /// Print JSON.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    json: JsonFlag,
 }
 
 #[derive(Args, Debug)]
@@ -207,9 +170,8 @@ struct AnalyzeArgs {
     /// default: all).
     #[arg(long, value_name = "NAME", value_delimiter = ',', value_parser = parse_estimator)]
     estimator: Vec<Estimator>,
-    /// Print JSON instead of text.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    json: JsonFlag,
 }
 
 fn parse_block(s: &str) -> Result<usize, String> {
@@ -239,99 +201,14 @@ fn cmd_analyze(a: AnalyzeArgs, out: &mut dyn Write) -> Result<()> {
         estimators: a.estimator,
     };
     let r = analysis::analyze_file(&a.file, &opts)?;
-    if a.json {
-        let columns: Map<String, Value> = r
-            .columns
-            .iter()
-            .map(|(name, c)| {
-                (
-                    name.clone(),
-                    json!({
-                        "alphabet": c.alphabet,
-                        "entropy": c.entropy,
-                        "block_entropy": c.block_entropy,
-                        "entropy_rate": c.entropy_rate,
-                        "active_information": c.active_information,
-                        "excess_entropy": c.excess_entropy,
-                    }),
-                )
-            })
-            .collect();
-        let doc = json!({
-            "file": a.file.display().to_string(),
-            "rows": r.rows,
-            "runs": r.runs,
-            "history": r.history,
-            "columns": columns,
-            "pairs": r.pairs,
-            "skipped": r.skipped,
-        });
+    let file = a.file.display().to_string();
+    if a.json.json {
+        let doc = documents::analysis_document(&file, &r);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
-        return Ok(());
-    }
-    writeln!(
-        out,
-        "{}: {} rows, {} run(s); history k = {}; every value in bits",
-        a.file.display(),
-        r.rows,
-        r.runs,
-        r.history
-    )?;
-    if !r.skipped.is_empty() {
-        writeln!(out, "skipped (continuous): {}", r.skipped.join(", "))?;
-    }
-    for name in &r.order {
-        let c = &r.columns[name];
-        writeln!(out, "\n{name} ({} labels)", c.alphabet)?;
-        let est: Vec<String> = c
-            .entropy
-            .iter()
-            .map(|(k, v)| format!("{k} {v:.4}"))
-            .collect();
-        writeln!(out, "  H            {}", est.join(", "))?;
-        let blocks: Vec<String> = c.block_entropy.iter().map(|v| format!("{v:.4}")).collect();
-        writeln!(
-            out,
-            "  H(1..{})      {}",
-            c.block_entropy.len(),
-            blocks.join(" ")
-        )?;
-        writeln!(out, "  entropy rate {:.4}", c.entropy_rate)?;
-        writeln!(out, "  active info  {:.4}", c.active_information)?;
-        writeln!(out, "  excess       {:.4}", c.excess_entropy)?;
-    }
-    if !r.pairs.is_empty() {
-        writeln!(out, "\npair        I(a;b)   H(b|a)   TE(a->b)")?;
-        for (name, p) in &r.pairs {
-            writeln!(
-                out,
-                "{name:<11} {:.4}   {:.4}   {:.4}",
-                p.mutual_information, p.conditional_entropy, p.transfer_entropy
-            )?;
-        }
+    } else {
+        write!(out, "{}", r.text(&file))?;
     }
     Ok(())
-}
-
-/// Reads the configuration (file or defaults), applies `overrides`, validates.
-fn load(
-    file: &ConfigFile,
-    overrides: impl FnOnce(&mut ExperimentConfig),
-) -> Result<ExperimentConfig> {
-    let (mut config, origin) = match &file.config {
-        Some(path) => {
-            let text = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read configuration {}", path.display()))?;
-            let origin = path.display().to_string();
-            (ExperimentConfig::from_toml_str(&text, &origin)?, origin)
-        }
-        None => (ExperimentConfig::default(), "configuration".to_string()),
-    };
-    overrides(&mut config);
-    config.validate(&origin)?;
-    // Record every learner key with the value it takes.
-    config.learner = config.learner.resolved();
-    Ok(config)
 }
 
 fn main() -> ExitCode {
@@ -365,7 +242,7 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
         Command::Config(a) => {
             let text = match a.learner {
                 Some(kind) => learner_section(&LearnerParams::of_kind(kind)),
-                None => load(&a.config, |_| {})?.to_commented_toml(),
+                None => a.config.load(&[])?.to_commented_toml(),
             };
             write!(out, "{text}")?;
             Ok(())
@@ -381,15 +258,7 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
 }
 
 fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let config = load(&a.config, |c| {
-        if let Some(s) = a.seed {
-            c.seed = s;
-        }
-        if let Some(r) = a.runs {
-            c.evaluation.runs = r;
-        }
-        a.learner.apply(c);
-    })?;
+    let config = a.config.load(&[&a.seed, &a.runs, &a.learner])?;
     check_out_dir(&a.out)?;
     let rep = reproduce(&config, a.trial);
     let trial = if a.trial == 0 {
@@ -444,18 +313,11 @@ fn check_out_dir(dir: &Path) -> Result<()> {
 }
 
 fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
-    let config = load(&a.config, |c| {
-        if let Some(s) = a.seed {
-            c.seed = s;
-        }
-        if let Some(m) = a.moves {
-            c.learning.moves = m;
-        }
-        a.learner.apply(c);
-    })?;
+    let moves = KeyFlag("learning.moves", "--moves", a.moves);
+    let config = a.config.load(&[&a.seed, &moves, &a.learner])?;
     let trial = learning_trial(&config, 0);
     let history = &trial.history;
-    if a.json {
+    if a.json.json {
         let doc = documents::learning_document(&config, &trial);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
@@ -474,52 +336,17 @@ fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
 fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
     let policy =
         Policy::parse_robot(&a.policy).with_context(|| format!("--policy {}", a.policy))?;
-    let config = load(&a.config, |c| {
-        if let Some(s) = a.seed {
-            c.seed = s;
-        }
-        if let Some(r) = a.runs {
-            c.evaluation.runs = r;
-        }
-        if let Some(m) = a.moves {
-            c.evaluation.moves = m;
-        }
-    })?;
+    let moves = KeyFlag("evaluation.moves", "--moves", a.moves);
+    let config = a.config.load(&[&a.seed, &a.runs, &moves])?;
     // A user's policy is policy number 0 of trial 0 (SPEC §8 streams).
     let eval = evaluate_policies(&config, 0, &[(0, &policy)])
         .pop()
         .expect("one policy in, one out");
-    let total: u64 = eval.state_counts.iter().sum();
-    if a.json {
+    if a.json.json {
         let doc = documents::evaluation_document(&config, &policy, &eval);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
-        writeln!(
-            out,
-            "Policy {} over {} frozen runs of {} moves (seed {}): mean ± 95% half-width\n",
-            policy.robot_spec(),
-            config.evaluation.runs,
-            config.evaluation.moves,
-            config.seed
-        )?;
-        for m in Measure::ALL {
-            let d = if m == Measure::TotalReward { 2 } else { 4 };
-            writeln!(
-                out,
-                "  {:<8} {}",
-                m.label(),
-                tables::mean_pm(&eval.estimate(m), d)
-            )?;
-        }
-        writeln!(out, "\nState frequencies:")?;
-        for s in SensorState::all().filter(|s| eval.state_counts[s.index()] > 0) {
-            writeln!(
-                out,
-                "  {:<12} {:.4}",
-                s.name(),
-                eval.state_counts[s.index()] as f64 / total as f64
-            )?;
-        }
+        write!(out, "{}", tables::evaluation_text(&config, &policy, &eval))?;
     }
     Ok(())
 }
@@ -539,7 +366,7 @@ fn median_rate(parts: u64, mut part: impl FnMut(u64) -> u64) -> f64 {
 }
 
 fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
-    let config = load(&a.config, |c| a.learner.apply(c))?;
+    let config = a.config.load(&[&a.learner])?;
     let learned = learning_trial(&config, 0).history.last().policy.clone();
     let random = Policy::random(SensorState::COUNT);
     const PARTS: u64 = 5;
@@ -566,7 +393,7 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
         a.learning_moves
     });
     let ratio = learning_rate / random_rate;
-    if a.json {
+    if a.json.json {
         writeln!(
             out,
             "{}",

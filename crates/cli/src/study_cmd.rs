@@ -9,11 +9,12 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use entrobot_lab::config::{Origin, Sources};
 use entrobot_lab::output::Invocation;
 use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{ConfigFile, load};
+use crate::flags::{ConfigFile, Layer, LearnerFlag, SeedFlag};
 
 /// Units per block per thread: a block is at most this many trials per thread in memory, and
 /// an interruption loses at most one block.
@@ -22,21 +23,31 @@ const BLOCK_PER_THREAD: u64 = 32;
 /// Exit code of an interrupted run (128 + SIGINT).
 const INTERRUPTED: i32 = 130;
 
+/// The frozen runs per policy of a study unless `--runs` or the configuration file says:
+/// fewer than a single `reproduce`'s 100, since a study runs many trials.
+const STUDY_RUNS: u64 = 20;
+
+/// The trials of a study unless `--trials` says.
+const STUDY_TRIALS: u64 = 1000;
+
 #[derive(Args, Debug)]
 pub struct StudyArgs {
     #[command(flatten)]
     config: ConfigFile,
     /// Learning trials (trial i is `reproduce --trial i`).
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
-    trials: Option<u64>,
-    /// Frozen evaluation runs per policy [default: 20, or evaluation.runs of --config].
+    #[arg(long, default_value_t = STUDY_TRIALS, value_parser = clap::value_parser!(u64).range(1..))]
+    trials: u64,
+    /// Frozen evaluation runs per policy [default: evaluation.runs of --config, else 20].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     runs: Option<u64>,
-    /// Master seed.
-    #[arg(long)]
-    seed: Option<u64>,
     #[command(flatten)]
-    learner: crate::LearnerFlag,
+    seed: SeedFlag,
+    #[command(flatten)]
+    learner: LearnerFlag,
+    /// Finish the interrupted study in DIR (its settings are read from DIR).
+    #[arg(long, value_name = "DIR",
+          conflicts_with_all = ["out", "shard", "config", "trials", "runs", "seed", "learner"])]
+    resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
 }
@@ -49,14 +60,18 @@ pub struct SweepArgs {
     /// Base configuration under the plan's `[config]` (flags override both).
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
-    /// Trials per point (overrides the plan's `trials`).
+    /// Trials per point [default: the plan's `trials`, else 100].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     trials: Option<u64>,
-    /// Master seed of every point (unless the plan sweeps `seed`).
-    #[arg(long)]
+    /// Master seed of every point, unless the plan sets or sweeps `seed` [default: 1].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=crate::flags::MAX_SEED))]
     seed: Option<u64>,
     #[command(flatten)]
-    learner: crate::LearnerFlag,
+    learner: LearnerFlag,
+    /// Finish the interrupted sweep in DIR (its settings are read from DIR).
+    #[arg(long, value_name = "DIR",
+          conflicts_with_all = ["out", "shard", "plan", "config", "trials", "seed", "learner"])]
+    resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
 }
@@ -73,9 +88,6 @@ struct Common {
     /// SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT choose the shard when set.
     #[arg(long, value_name = "I/N")]
     shard: Option<String>,
-    /// Finish the interrupted run in DIR (its settings are read from DIR).
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "shard"])]
-    resume: Option<PathBuf>,
     /// Print the findings (and the rest of the summary) as JSON.
     #[arg(long)]
     json: bool,
@@ -329,49 +341,20 @@ fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepar
     Ok(study::prepare_new(&shard_dir(&out, &shard), job, shard)?)
 }
 
-/// Whether a configuration file sets `evaluation.runs` itself.
-fn file_sets_runs(file: &ConfigFile) -> Result<bool> {
-    let Some(path) = &file.config else {
-        return Ok(false);
-    };
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("cannot read configuration {}", path.display()))?;
-    let table: toml::Table = toml::from_str(&text).unwrap_or_default();
-    Ok(table
-        .get("evaluation")
-        .and_then(|e| e.get("runs"))
-        .is_some())
-}
-
 pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let prepared = match &a.common.resume {
-        Some(dir) => {
-            if a.config.config.is_some()
-                || a.trials.is_some()
-                || a.runs.is_some()
-                || a.seed.is_some()
-                || a.learner.learner.is_some()
-            {
-                bail!(
-                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs, --seed or --learner",
-                    dir.display()
-                );
-            }
-            study::prepare_resume(dir)
-        }
+    let prepared = match &a.resume {
+        Some(dir) => study::prepare_resume(dir),
         None => {
-            let keep_runs = a.runs.is_none() && file_sets_runs(&a.config)?;
-            let config = load(&a.config, |c| {
-                if let Some(s) = a.seed {
-                    c.seed = s;
-                }
-                if !keep_runs {
-                    c.evaluation.runs = a.runs.unwrap_or(20);
-                }
-                a.learner.apply(c);
-            })?;
+            let mut base = Sources::new();
+            base.set(
+                "evaluation.runs",
+                STUDY_RUNS,
+                Origin::Command("study".into()),
+            )?;
+            let runs = crate::flags::KeyFlag("evaluation.runs", "--runs", a.runs);
+            let config = a.config.load_over(base, &[&a.seed, &runs, &a.learner])?;
             Ok(new_run(
-                Job::study(config, a.trials.unwrap_or(1000)),
+                Job::study(config.into_config(), a.trials),
                 &a.common,
                 "study",
             )?)
@@ -381,58 +364,21 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
 }
 
 pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let prepared = match &a.common.resume {
-        Some(dir) => {
-            if a.plan.is_some()
-                || a.config.is_some()
-                || a.trials.is_some()
-                || a.seed.is_some()
-                || a.learner.learner.is_some()
-            {
-                bail!(
-                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials, --seed or --learner",
-                    dir.display()
-                );
-            }
-            study::prepare_resume(dir)
-        }
-        None => {
-            let plan_path = a.plan.as_ref().expect("clap requires a plan");
+    let prepared = match (&a.resume, &a.plan) {
+        (Some(dir), _) => study::prepare_resume(dir),
+        (None, None) => bail!("give the sweep plan, or --resume DIR"),
+        (None, Some(plan_path)) => {
             let text = std::fs::read_to_string(plan_path)
                 .with_context(|| format!("cannot read plan {}", plan_path.display()))?;
-            let base = match &a.config {
-                Some(path) => {
-                    // Checked whole first, so its own errors name its keys.
-                    load(
-                        &ConfigFile {
-                            config: Some(path.clone()),
-                        },
-                        |_| {},
-                    )?;
-                    let text = std::fs::read_to_string(path)
-                        .with_context(|| format!("cannot read configuration {}", path.display()))?;
-                    toml::from_str(&text)
-                        .with_context(|| format!("configuration {}", path.display()))?
-                }
-                None => toml::Table::new(),
-            };
-            let mut base = base;
-            if let Some(kind) = a.learner.learner {
-                // Under the plan: a plan that sweeps learner.kind still sets it per point.
-                study::set_dotted(
-                    &mut base,
-                    "learner.kind",
-                    toml::Value::String(kind.name().into()),
-                )
-                .map_err(anyhow::Error::msg)?;
+            // Under the plan: a plan that sets or sweeps learner.kind or seed still sets them
+            // per point.
+            let mut base = Sources::new();
+            if let Some(path) = &a.config {
+                base.file(path)?;
             }
-            let plan = study::parse_plan(
-                &text,
-                &plan_path.display().to_string(),
-                base,
-                a.trials,
-                a.seed,
-            )?;
+            a.learner.apply(&mut base)?;
+            crate::flags::set_flag(&mut base, "seed", "--seed", a.seed)?;
+            let plan = study::parse_plan(&text, &plan_path.display().to_string(), &base, a.trials)?;
             Ok(new_run(plan.job, &a.common, "sweep")?)
         }
     };

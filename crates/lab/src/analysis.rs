@@ -112,20 +112,85 @@ pub struct Analysis {
     pub order: Vec<String>,
 }
 
-/// Input that cannot be analysed; the message says what and where.
+/// Input that cannot be analysed; the message (one line) says what and where.
 #[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct AnalysisError(String);
-
-fn err(msg: impl Into<String>) -> AnalysisError {
-    AnalysisError(msg.into())
+pub enum AnalysisError {
+    /// The file cannot be read.
+    #[error("cannot read {file}: {error}")]
+    Read {
+        /// The file.
+        file: String,
+        /// The I/O error.
+        error: std::io::Error,
+    },
+    /// A row that is not CSV/TSV with the header's fields, or not UTF-8.
+    #[error("{file}:{line}: {what}")]
+    Csv {
+        /// The file.
+        file: String,
+        /// The line, from 1 (0 if unknown).
+        line: u64,
+        /// What is wrong.
+        what: String,
+    },
+    /// No header row.
+    #[error("{file}: empty file: no header row")]
+    Empty {
+        /// The file.
+        file: String,
+    },
+    /// A header and no data.
+    #[error("{file}: no data rows below the header")]
+    NoRows {
+        /// The file.
+        file: String,
+    },
+    /// A column asked for that the header does not have.
+    #[error("{file}: no column `{name}` (columns: {})", columns.join(", "))]
+    NoColumn {
+        /// The file.
+        file: String,
+        /// The column asked for.
+        name: String,
+        /// The header's columns.
+        columns: Vec<String>,
+    },
+    /// A column asked for that holds continuous numbers, not labels.
+    #[error(
+        "{file}: column `{name}` holds over {MAX_LABELS} distinct numbers: it looks continuous; analyze takes discrete labels (bin it first)"
+    )]
+    Continuous {
+        /// The file.
+        file: String,
+        /// The column.
+        name: String,
+    },
+    /// Every column is continuous (or the run column).
+    #[error("{file}: no column of discrete labels to analyse")]
+    NoLabels {
+        /// The file.
+        file: String,
+    },
+    /// A measure the information toolkit refused (a joint space too large, say).
+    #[error("{file}: {columns}: {error}")]
+    Measure {
+        /// The file.
+        file: String,
+        /// The column (`` `a` ``) or pair (`` `a` -> `b` ``).
+        columns: String,
+        /// The toolkit's error.
+        error: info::InfoError,
+    },
 }
 
 /// Reads `path` (CSV, or TSV when the name ends in `.tsv` or the header has tabs and no
 /// commas) and computes every measure of [`AnalysisOptions`].
 pub fn analyze_file(path: &Path, opts: &AnalysisOptions) -> Result<Analysis, AnalysisError> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| err(format!("cannot read {file}: {e}")))?;
+    let bytes = std::fs::read(path).map_err(|error| AnalysisError::Read {
+        file: file.clone(),
+        error,
+    })?;
     analyze_bytes(
         &bytes,
         &file,
@@ -151,7 +216,7 @@ pub fn analyze_bytes(
         Err(e) => return Err(csv_error(file, &e)),
     };
     if header.is_empty() || header.iter().all(String::is_empty) {
-        return Err(err(format!("{file}: empty file: no header row")));
+        return Err(AnalysisError::Empty { file: file.into() });
     }
     let mut cells: Vec<Vec<String>> = vec![Vec::new(); header.len()];
     for record in reader.records() {
@@ -162,15 +227,17 @@ pub fn analyze_bytes(
     }
     let rows = cells[0].len();
     if rows == 0 {
-        return Err(err(format!("{file}: no data rows below the header")));
+        return Err(AnalysisError::NoRows { file: file.into() });
     }
     let index = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            err(format!(
-                "{file}: no column `{name}` (columns: {})",
-                header.join(", ")
-            ))
-        })
+        header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| AnalysisError::NoColumn {
+                file: file.into(),
+                name: name.into(),
+                columns: header.clone(),
+            })
     };
     let run_index = opts.run_column.as_deref().map(index).transpose()?;
     let (chosen, mut skipped) = if opts.columns.is_empty() {
@@ -192,10 +259,10 @@ pub fn analyze_bytes(
         for name in &opts.columns {
             let i = index(name)?;
             if looks_continuous(&cells[i]) {
-                return Err(err(format!(
-                    "{file}: column `{name}` holds over {MAX_LABELS} distinct numbers: it looks \
-                     continuous; analyze takes discrete labels (bin it first)"
-                )));
+                return Err(AnalysisError::Continuous {
+                    file: file.into(),
+                    name: name.clone(),
+                });
             }
             if !chosen.contains(&i) {
                 chosen.push(i);
@@ -205,9 +272,7 @@ pub fn analyze_bytes(
     };
     skipped.sort();
     if chosen.is_empty() {
-        return Err(err(format!(
-            "{file}: no column of discrete labels to analyse"
-        )));
+        return Err(AnalysisError::NoLabels { file: file.into() });
     }
     // Rows grouped into runs, in order of first appearance of each run label.
     let groups: Vec<Vec<usize>> = match run_index {
@@ -244,7 +309,11 @@ pub fn analyze_bytes(
     let mut columns = BTreeMap::new();
     for (name, labels, runs) in &symbols {
         let x = ensemble(runs);
-        let m = |e: info::InfoError| err(format!("{file}: column `{name}`: {e}"));
+        let m = |error| AnalysisError::Measure {
+            file: file.into(),
+            columns: format!("column `{name}`"),
+            error,
+        };
         let counts = info::histogram(&x).map_err(m)?;
         let entropy = estimators
             .iter()
@@ -270,7 +339,11 @@ pub fn analyze_bytes(
                 continue;
             }
             let (xa, xb) = (ensemble(ra), ensemble(rb));
-            let m = |e: info::InfoError| err(format!("{file}: columns `{a}` -> `{b}`: {e}"));
+            let m = |error| AnalysisError::Measure {
+                file: file.into(),
+                columns: format!("columns `{a}` -> `{b}`"),
+                error,
+            };
             pairs.insert(
                 format!("{a}->{b}"),
                 PairReport {
@@ -290,6 +363,54 @@ pub fn analyze_bytes(
         skipped,
         order: symbols.iter().map(|(n, _, _)| n.clone()).collect(),
     })
+}
+
+impl Analysis {
+    /// `entrobot analyze`'s text for the file named `file`: every value in bits, four
+    /// decimals.
+    pub fn text(&self, file: &str) -> String {
+        use std::fmt::Write as _;
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "{file}: {} rows, {} run(s); history k = {}; every value in bits",
+            self.rows, self.runs, self.history
+        );
+        if !self.skipped.is_empty() {
+            let _ = writeln!(s, "skipped (continuous): {}", self.skipped.join(", "));
+        }
+        for name in &self.order {
+            let c = &self.columns[name];
+            let _ = writeln!(s, "\n{name} ({} labels)", c.alphabet);
+            let est: Vec<String> = c
+                .entropy
+                .iter()
+                .map(|(k, v)| format!("{k} {v:.4}"))
+                .collect();
+            let _ = writeln!(s, "  H            {}", est.join(", "));
+            let blocks: Vec<String> = c.block_entropy.iter().map(|v| format!("{v:.4}")).collect();
+            let _ = writeln!(
+                s,
+                "  H(1..{})      {}",
+                c.block_entropy.len(),
+                blocks.join(" ")
+            );
+            let _ = writeln!(s, "  entropy rate {:.4}", c.entropy_rate);
+            let _ = writeln!(s, "  active info  {:.4}", c.active_information);
+            let _ = writeln!(s, "  excess       {:.4}", c.excess_entropy);
+        }
+        if !self.pairs.is_empty() {
+            let _ = writeln!(s, "\npair        I(a;b)   H(b|a)   TE(a->b)");
+            for (name, p) in &self.pairs {
+                let _ = writeln!(
+                    s,
+                    "{name:<11} {:.4}   {:.4}   {:.4}",
+                    p.mutual_information, p.conditional_entropy, p.transfer_entropy
+                );
+            }
+        }
+        s
+    }
 }
 
 fn ensemble(runs: &[Vec<u32>]) -> Ensemble<'_, u32> {
@@ -319,7 +440,11 @@ fn csv_error(file: &str, e: &csv::Error) -> AnalysisError {
         csv::ErrorKind::Io(io) => format!("cannot read: {io}"),
         _ => e.to_string(),
     };
-    err(format!("{file}:{line}: {what}"))
+    AnalysisError::Csv {
+        file: file.into(),
+        line,
+        what,
+    }
 }
 
 #[cfg(test)]

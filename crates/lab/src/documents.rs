@@ -1,9 +1,11 @@
-//! The JSON documents of `entrobot learn --json` and `entrobot evaluate --json`, built once
-//! here so that the CLI and the Python package give the same shapes.
+//! The JSON documents of `entrobot learn --json`, `entrobot evaluate --json` and `entrobot
+//! analyze --json`, built once here so that the CLI and the Python package give the same
+//! shapes.
 
 use entrobot_sim::{Policy, PolicyHistory, SensorState, learner::LearningTrial};
 use serde_json::{Map, Value, json};
 
+use crate::analysis::Analysis;
 use crate::config::ExperimentConfig;
 use crate::experiment::PolicyEvaluation;
 use crate::measures::Measure;
@@ -73,5 +75,38 @@ pub fn evaluation_document(
         "mean": mean,
         "ci95": ci,
         "state_frequency": freq,
+    })
+}
+
+/// `analyze --json` of the file named `file`: `{"file", "rows", "runs", "history",
+/// "columns": {name: {"alphabet", "entropy": {estimator: bits}, "block_entropy": [bits],
+/// "entropy_rate", "active_information", "excess_entropy"}}, "pairs": {"a->b":
+/// {"mutual_information", "conditional_entropy", "transfer_entropy"}}, "skipped": [name]}`.
+pub fn analysis_document(file: &str, r: &Analysis) -> Value {
+    let columns: Map<String, Value> = r
+        .columns
+        .iter()
+        .map(|(name, c)| {
+            (
+                name.clone(),
+                json!({
+                    "alphabet": c.alphabet,
+                    "entropy": c.entropy,
+                    "block_entropy": c.block_entropy,
+                    "entropy_rate": c.entropy_rate,
+                    "active_information": c.active_information,
+                    "excess_entropy": c.excess_entropy,
+                }),
+            )
+        })
+        .collect();
+    json!({
+        "file": file,
+        "rows": r.rows,
+        "runs": r.runs,
+        "history": r.history,
+        "columns": columns,
+        "pairs": r.pairs,
+        "skipped": r.skipped,
     })
 }

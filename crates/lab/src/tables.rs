@@ -2,9 +2,10 @@
 //! 100-column terminal.
 
 use comfy_table::{ContentArrangement, Table, presets::UTF8_FULL_CONDENSED};
-use entrobot_sim::{PolicyHistory, SensorState};
+use entrobot_sim::{Policy, PolicyHistory, SensorState};
 
-use crate::experiment::Reproduction;
+use crate::config::ExperimentConfig;
+use crate::experiment::{PolicyEvaluation, Reproduction};
 use crate::findings::Finding;
 use crate::measures::{Measure, SequenceMeasure};
 use crate::stats::Estimate;
@@ -146,6 +147,40 @@ fn wrap(prefix: &str, text: &str, width: usize, indent: usize) -> String {
     out.push_str(&line);
     out.push('\n');
     out
+}
+
+/// `entrobot evaluate`'s text: every measure as mean ± 95% half-width, then the fraction of
+/// moves spent in each state seen.
+pub fn evaluation_text(
+    config: &ExperimentConfig,
+    policy: &Policy,
+    eval: &PolicyEvaluation,
+) -> String {
+    let mut s = format!(
+        "Policy {} over {} frozen runs of {} moves (seed {}): mean ± 95% half-width\n\n",
+        policy.robot_spec(),
+        config.evaluation.runs,
+        config.evaluation.moves,
+        config.seed
+    );
+    for m in Measure::ALL {
+        let d = if m == Measure::TotalReward { 2 } else { 4 };
+        s.push_str(&format!(
+            "  {:<8} {}\n",
+            m.label(),
+            mean_pm(&eval.estimate(m), d)
+        ));
+    }
+    s.push_str("\nState frequencies:\n");
+    let total: u64 = eval.state_counts.iter().sum();
+    for st in SensorState::all().filter(|st| eval.state_counts[st.index()] > 0) {
+        s.push_str(&format!(
+            "  {:<12} {:.4}\n",
+            st.name(),
+            eval.state_counts[st.index()] as f64 / total as f64
+        ));
+    }
+    s
 }
 
 #[cfg(test)]

@@ -21,7 +21,7 @@ mod record;
 mod run;
 
 pub use aggregate::{Accumulator, Aggregator, FINDING_IDS, FindingCount, wilson};
-pub use plan::{FigureSpec, Plan, figure_measures, parse_plan, set_dotted};
+pub use plan::{FigureSpec, Plan, PlanError, PlanProblem, figure_measures, parse_plan};
 pub use record::{
     Header, PolicySummary, RECORDS_FILE, RecordsReader, TrialRecord, checkpoints, paper_like,
     policy_at,
@@ -36,19 +36,35 @@ use crate::config::ExperimentConfig;
 
 /// A failure of a study, sweep or merge; its message is one line naming the file or key.
 #[derive(Debug, thiserror::Error)]
-#[error("{0}")]
-pub struct StudyError(pub String);
+pub enum StudyError {
+    /// A configuration that cannot be used (a sweep point's, say): it names the key and
+    /// the source that set it.
+    #[error(transparent)]
+    Config(#[from] crate::config::ConfigError),
+    /// A sweep plan that cannot be used.
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// A shard that is not `I/N` with `1 <= I <= N`.
+    #[error("--shard {text}: expected I/N with 1 <= I <= N")]
+    Shard {
+        /// The shard as given.
+        text: String,
+    },
+    /// Any other failure (records, results files), as its message.
+    #[error("{0}")]
+    Message(String),
+}
 
 impl StudyError {
     /// An error with this message.
     pub fn new(message: impl Into<String>) -> StudyError {
-        StudyError(message.into())
+        StudyError::Message(message.into())
     }
 }
 
 impl From<crate::output::OutputError> for StudyError {
     fn from(e: crate::output::OutputError) -> Self {
-        StudyError(e.to_string())
+        StudyError::Message(e.to_string())
     }
 }
 
@@ -145,9 +161,9 @@ impl Shard {
     /// Shard `index` of `count` of `units` units: `⌊(I−1)·U/N⌋ .. ⌊I·U/N⌋`.
     pub fn of(index: u64, count: u64, units: u64) -> Result<Shard, StudyError> {
         if count == 0 || index == 0 || index > count {
-            return Err(StudyError::new(format!(
-                "shard {index}/{count}: the index must be between 1 and the count"
-            )));
+            return Err(StudyError::Shard {
+                text: format!("{index}/{count}"),
+            });
         }
         let cut = |i: u64| ((i as u128 * units as u128) / count as u128) as u64;
         Ok(Shard {
@@ -180,7 +196,9 @@ impl Shard {
 
     /// Parses `I/N`.
     pub fn parse(text: &str) -> Result<(u64, u64), StudyError> {
-        let bad = || StudyError::new(format!("--shard {text}: expected I/N with 1 <= I <= N"));
+        let bad = || StudyError::Shard {
+            text: text.to_string(),
+        };
         let (i, n) = text.split_once('/').ok_or_else(bad)?;
         let (i, n): (u64, u64) = (
             i.trim().parse().map_err(|_| bad())?,

@@ -1,13 +1,12 @@
 //! Sweep plans: a grid (or a list of points) over dotted configuration keys, read from TOML
-//! and checked whole — every point's configuration parsed and validated by
-//! [`ExperimentConfig`] — before any work.
+//! and checked whole — every point's configuration built by the configuration pipeline
+//! ([`Sources`]: the base, the plan's `[config]`, the point) and validated — before any work.
 
 use serde::{Deserialize, Serialize};
 use toml::{Table, Value};
 
 use super::{Job, JobKind, Param, Point, StudyError};
-use crate::config::ExperimentConfig;
-
+use crate::config::{Origin, Sources, leaves};
 /// The sweep's figure: `measure` against the swept key `x`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FigureSpec {
@@ -54,39 +53,91 @@ pub struct Plan {
     pub job: Job,
 }
 
-/// Sets the dotted `key` (such as `world.turn_noise_max`) of `table` to `value`, creating
-/// sub-tables as needed.
-pub fn set_dotted(table: &mut Table, key: &str, value: Value) -> Result<(), String> {
-    let parts: Vec<&str> = key.split('.').collect();
-    if parts.iter().any(|p| p.is_empty()) {
-        return Err(format!("{key}: not a configuration key"));
-    }
-    let mut t = table;
-    for (i, part) in parts[..parts.len() - 1].iter().enumerate() {
-        let entry = t
-            .entry(part.to_string())
-            .or_insert_with(|| Value::Table(Table::new()));
-        t = entry
-            .as_table_mut()
-            .ok_or_else(|| format!("{key}: {} is a value, not a section", parts[..=i].join(".")))?;
-    }
-    t.insert(parts[parts.len() - 1].to_string(), value);
-    Ok(())
+/// A sweep plan that cannot be used: the plan file and what is wrong with it (a point's
+/// configuration that cannot be used is a [`crate::config::ConfigError`] instead, naming
+/// the point).
+#[derive(Debug, thiserror::Error)]
+#[error("{file}: {problem}")]
+pub struct PlanError {
+    /// The plan file.
+    pub file: String,
+    /// What is wrong.
+    pub problem: PlanProblem,
 }
 
-/// The leaves of `table` as dotted keys, in key order.
-fn flatten(prefix: &str, table: &Table, out: &mut Vec<(String, Value)>) {
-    for (k, v) in table {
-        let key = if prefix.is_empty() {
-            k.clone()
-        } else {
-            format!("{prefix}.{k}")
-        };
-        match v {
-            Value::Table(t) => flatten(&key, t, out),
-            v => out.push((key, v.clone())),
-        }
-    }
+/// What is wrong with a sweep plan.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlanProblem {
+    /// Not valid TOML, or an unknown top-level key.
+    #[error("{0}")]
+    Toml(String),
+    /// `trials = 0`.
+    #[error("trials: must be at least 1")]
+    NoTrials,
+    /// Both `[grid]` and `[[points]]`.
+    #[error("give either a [grid] or a list of [[points]], not both")]
+    GridAndPoints,
+    /// Neither `[grid]` nor `[[points]]`.
+    #[error("no [grid] and no [[points]]: nothing to sweep")]
+    NothingToSweep,
+    /// A `[grid]` with no key.
+    #[error("grid: empty grid: no key to sweep")]
+    EmptyGrid,
+    /// A grid key whose value is not a list.
+    #[error("grid.{key}: expected a list of values, e.g. {key} = [1, 2]")]
+    NotAList {
+        /// The swept key.
+        key: String,
+    },
+    /// A grid key with an empty list.
+    #[error("grid.{key}: empty list of values")]
+    EmptyList {
+        /// The swept key.
+        key: String,
+    },
+    /// `points = []`.
+    #[error("points: empty list of points")]
+    NoPoints,
+    /// A point that sets no key.
+    #[error("points[{index}]: a point sets no key")]
+    EmptyPoint {
+        /// The point.
+        index: usize,
+    },
+    /// A point that sets other keys than the first.
+    #[error(
+        "points[{index}]: sets keys {keys:?} but points[0] sets {first:?}; every point must set the same keys"
+    )]
+    DifferentKeys {
+        /// The point.
+        index: usize,
+        /// Its keys.
+        keys: Vec<String>,
+        /// The first point's keys.
+        first: Vec<String>,
+    },
+    /// `figure.x` is not swept.
+    #[error("figure.x: {x} is not a swept key (swept: {})", swept.join(", "))]
+    FigureNotSwept {
+        /// The figure's x.
+        x: String,
+        /// The swept keys.
+        swept: Vec<String>,
+    },
+    /// `figure.measure` is not a measure.
+    #[error("figure.measure: unknown measure {measure} (one of {})", known.join(", "))]
+    UnknownMeasure {
+        /// The measure asked for.
+        measure: String,
+        /// The measures a figure may show.
+        known: Vec<String>,
+    },
+    /// `figure.x` takes values that are not numbers.
+    #[error("figure.x: {x} must take numeric values")]
+    FigureNotNumeric {
+        /// The figure's x.
+        x: String,
+    },
 }
 
 fn value_text(v: &Value) -> String {
@@ -97,64 +148,57 @@ fn value_text(v: &Value) -> String {
 }
 
 /// Reads and checks a sweep plan: `text` is the plan (named `origin` in errors), `base` the
-/// base configuration as a TOML table (a `--config` file, or empty), `trials` and `seed`
-/// override the plan's `trials` and every point's seed (unless the seed is swept).
+/// configuration's layers under the plan (defaults, a `--config` file, the flags that apply
+/// to every point), `trials` overrides the plan's `trials`. Every point's configuration is
+/// `base`, then the plan's `[config]`, then the point's values.
 pub fn parse_plan(
     text: &str,
     origin: &str,
-    base: Table,
+    base: &Sources,
     trials: Option<u64>,
-    seed: Option<u64>,
 ) -> Result<Plan, StudyError> {
-    let err = |m: String| StudyError::new(format!("{origin}: {m}"));
-    let file: PlanFile =
-        toml::from_str(text).map_err(|e| err(e.message().trim().replace('\n', "; ")))?;
+    let err = |problem: PlanProblem| {
+        StudyError::from(PlanError {
+            file: origin.to_string(),
+            problem,
+        })
+    };
+    let file: PlanFile = toml::from_str(text)
+        .map_err(|e| err(PlanProblem::Toml(e.message().trim().replace('\n', "; "))))?;
     let trials = trials.or(file.trials).unwrap_or(100);
     if trials == 0 {
-        return Err(err("trials: must be at least 1".into()));
+        return Err(err(PlanProblem::NoTrials));
     }
-    let mut base = base;
-    if let Some(s) = seed {
-        base.insert("seed".into(), Value::Integer(s as i64));
-    }
+    let mut base = base.clone();
     if let Some(c) = &file.config {
-        let mut leaves = Vec::new();
-        flatten("", c, &mut leaves);
-        for (k, v) in leaves {
-            set_dotted(&mut base, &k, v).map_err(|m| err(format!("config.{m}")))?;
-        }
+        base.table(
+            c,
+            Origin::Plan {
+                file: origin.to_string(),
+                point: None,
+            },
+        )?;
     }
     // The points as lists of (key, value).
     let combos: Vec<Vec<(String, Value)>> = match (&file.grid, &file.points) {
-        (Some(_), Some(_)) => {
-            return Err(err(
-                "give either a [grid] or a list of [[points]], not both".into(),
-            ));
-        }
-        (None, None) => {
-            return Err(err("no [grid] and no [[points]]: nothing to sweep".into()));
-        }
+        (Some(_), Some(_)) => return Err(err(PlanProblem::GridAndPoints)),
+        (None, None) => return Err(err(PlanProblem::NothingToSweep)),
         (Some(grid), None) => {
-            let mut axes = Vec::new();
-            flatten("", grid, &mut axes);
+            let mut axes = leaves(grid);
             if axes.is_empty() {
-                return Err(err("grid: empty grid: no key to sweep".into()));
+                return Err(err(PlanProblem::EmptyGrid));
             }
             axes.sort_by(|a, b| a.0.cmp(&b.0));
             let mut lists = Vec::new();
-            for (k, v) in axes {
+            for (key, v) in axes {
                 let list = match v {
                     Value::Array(a) => a,
-                    _ => {
-                        return Err(err(format!(
-                            "grid.{k}: expected a list of values, e.g. {k} = [1, 2]"
-                        )));
-                    }
+                    _ => return Err(err(PlanProblem::NotAList { key })),
                 };
                 if list.is_empty() {
-                    return Err(err(format!("grid.{k}: empty list of values")));
+                    return Err(err(PlanProblem::EmptyList { key }));
                 }
-                lists.push((k, list));
+                lists.push((key, list));
             }
             let mut combos: Vec<Vec<(String, Value)>> = vec![Vec::new()];
             for (k, list) in &lists {
@@ -173,27 +217,26 @@ pub fn parse_plan(
         }
         (None, Some(points)) => {
             if points.is_empty() {
-                return Err(err("points: empty list of points".into()));
+                return Err(err(PlanProblem::NoPoints));
             }
             let mut combos = Vec::new();
-            for (i, p) in points.iter().enumerate() {
-                let mut leaves = Vec::new();
-                flatten("", p, &mut leaves);
-                if leaves.is_empty() {
-                    return Err(err(format!("points[{i}]: a point sets no key")));
+            for (index, p) in points.iter().enumerate() {
+                let point = leaves(p);
+                if point.is_empty() {
+                    return Err(err(PlanProblem::EmptyPoint { index }));
                 }
-                combos.push(leaves);
+                combos.push(point);
             }
             let keys = |c: &Vec<(String, Value)>| -> Vec<String> {
                 c.iter().map(|(k, _)| k.clone()).collect()
             };
             let first = keys(&combos[0]);
-            if let Some((i, c)) = combos.iter().enumerate().find(|(_, c)| keys(c) != first) {
-                return Err(err(format!(
-                    "points[{i}]: sets keys {:?} but points[0] sets {:?}; every point must set the same keys",
-                    keys(c),
-                    first
-                )));
+            if let Some((index, c)) = combos.iter().enumerate().find(|(_, c)| keys(c) != first) {
+                return Err(err(PlanProblem::DifferentKeys {
+                    index,
+                    keys: keys(c),
+                    first,
+                }));
             }
             combos
         }
@@ -201,18 +244,15 @@ pub fn parse_plan(
 
     let mut points = Vec::with_capacity(combos.len());
     for (i, combo) in combos.iter().enumerate() {
-        let mut t = base.clone();
         let desc: Vec<String> = combo.iter().map(|(k, v)| format!("{k} = {v}")).collect();
-        let at = format!("{origin}: point {i} ({})", desc.join(", "));
-        for (k, v) in combo {
-            set_dotted(&mut t, k, v.clone()).map_err(|m| StudyError::new(format!("{at}: {m}")))?;
-        }
-        let text = toml::to_string(&t).map_err(|e| StudyError::new(format!("{at}: {e}")))?;
-        let config = ExperimentConfig::from_toml_str(&text, &at)
-            .map_err(|e| StudyError::new(e.to_string()))?;
-        config
-            .validate(&at)
-            .map_err(|e| StudyError::new(e.to_string()))?;
+        let at = Origin::Plan {
+            file: origin.to_string(),
+            point: Some((i, desc.join(", "))),
+        };
+        let mut sources = base.clone();
+        sources.name(at.to_string());
+        let table: Table = combo.iter().cloned().collect();
+        let config = sources.table(&table, at)?.validate()?;
         points.push(Point {
             params: combo
                 .iter()
@@ -221,7 +261,7 @@ pub fn parse_plan(
                     value: value_text(v),
                 })
                 .collect(),
-            config,
+            config: config.into_config_as_given(),
         });
     }
 
@@ -236,24 +276,21 @@ pub fn parse_plan(
         });
         let x = f.x.unwrap_or_else(|| keys[0].clone());
         if !keys.contains(&x) {
-            return Err(err(format!(
-                "figure.x: {x} is not a swept key (swept: {})",
-                keys.join(", ")
-            )));
+            return Err(err(PlanProblem::FigureNotSwept { x, swept: keys }));
         }
         let measure = f.measure.unwrap_or_else(|| "C1".into());
         if !figure_measures().contains(&measure) {
-            return Err(err(format!(
-                "figure.measure: unknown measure {measure} (one of {})",
-                figure_measures().join(", ")
-            )));
+            return Err(err(PlanProblem::UnknownMeasure {
+                measure,
+                known: figure_measures(),
+            }));
         }
         let numeric = combos.iter().all(|c| {
             c.iter()
                 .any(|(k, v)| k == &x && (v.is_integer() || v.is_float()))
         });
         if !numeric && explicit_figure {
-            return Err(err(format!("figure.x: {x} must take numeric values")));
+            return Err(err(PlanProblem::FigureNotNumeric { x }));
         }
         numeric.then_some(FigureSpec { x, measure })
     };
@@ -272,7 +309,7 @@ mod tests {
     use super::*;
 
     fn plan(text: &str) -> Result<Plan, StudyError> {
-        parse_plan(text, "plan.toml", Table::new(), None, None)
+        parse_plan(text, "plan.toml", &Sources::new(), None)
     }
 
     #[test]
@@ -298,25 +335,37 @@ mod tests {
 
     #[test]
     fn points_and_overrides() {
+        let mut base = Sources::new();
+        base.set("seed", 9, Origin::Flag("--seed".into())).unwrap();
         let p = parse_plan(
             "[[points]]\n\"world.forward_stop\" = \"both\"\n[[points]]\n\"world.forward_stop\" = \"first\"\n[figure]\nx = \"world.forward_stop\"\n",
             "p",
-            Table::new(),
+            &base,
             Some(4),
-            Some(9),
         );
         // A non-numeric x cannot be drawn.
-        assert!(p.unwrap_err().to_string().contains("figure.x"));
+        let e = p.unwrap_err();
+        assert!(matches!(
+            e,
+            StudyError::Plan(PlanError {
+                problem: PlanProblem::FigureNotNumeric { .. },
+                ..
+            })
+        ));
+        assert!(e.to_string().contains("figure.x"));
         let p = parse_plan(
             "[[points]]\nseed = 3\n[[points]]\nseed = 4\n",
             "p",
-            Table::new(),
+            &base,
             Some(4),
-            Some(9),
         )
         .unwrap();
         assert_eq!(p.job.trials, 4);
         assert_eq!(p.job.points[1].config.seed, 4);
+        // Unswept, the flag's seed holds at every point.
+        let p = parse_plan("[grid]\nlearning.moves = [10, 20]\n", "p", &base, None).unwrap();
+        assert!(p.job.points.iter().all(|p| p.config.seed == 9));
+        assert_eq!(p.job.trials, 100);
     }
 
     #[test]
