@@ -1,21 +1,43 @@
 //! Backs `entrobot._config`: the configuration keys and their validation (keyword
 //! arguments arrive as JSON text of the TOML file's tables).
 
-use entrobot_lab::config::ExperimentConfig;
+use entrobot_lab::config::{ExperimentConfig, Origin, Sources, Validated};
 use entrobot_sim::{LearnerKind, LearnerParams};
 use pyo3::prelude::*;
 use serde_json::Value;
 
 use crate::value_error;
 
-/// Parses and validates a configuration given as JSON text of the TOML file's tables.
-pub(crate) fn config_of(json_text: &str, origin: &str) -> PyResult<ExperimentConfig> {
+/// The validated configuration of a Python call: its keyword arguments, sent by
+/// `entrobot._config` as JSON text of `{section: {key: value}}` (top-level keys bare), each
+/// one layer over the defaults of the lab's configuration pipeline, named after `caller`.
+pub(crate) fn config_of(json_text: &str, caller: &str) -> PyResult<Validated> {
     let value: Value = serde_json::from_str(json_text).map_err(value_error)?;
-    let text = toml::to_string(&value).map_err(value_error)?;
-    let mut config = ExperimentConfig::from_toml_str(&text, origin).map_err(value_error)?;
-    config.validate(origin).map_err(value_error)?;
-    config.learner = config.learner.resolved();
-    Ok(config)
+    let Value::Object(top) = value else {
+        return Err(value_error(format!(
+            "{caller}: the configuration must be a table"
+        )));
+    };
+    let mut sources = Sources::new();
+    sources.name(caller);
+    let mut set = |key: String, name: String, v: &Value| {
+        let origin = Origin::Keyword {
+            caller: caller.to_string(),
+            name,
+        };
+        sources.set(&key, v, origin).map(drop).map_err(value_error)
+    };
+    for (k, v) in &top {
+        match v {
+            Value::Object(keys) => {
+                for (key, v) in keys {
+                    set(format!("{k}.{key}"), format!("{k}_{key}"), v)?;
+                }
+            }
+            v => set(k.clone(), k.clone(), v)?,
+        }
+    }
+    sources.validate().map_err(value_error)
 }
 
 /// The configuration keys as `(section, key, kind)`, kind `float`, `int`, `str` or
