@@ -165,9 +165,9 @@ struct AnalyzeArgs {
     #[arg(long, value_name = "K", default_value_t = 1,
           value_parser = clap::value_parser!(u64).range(1..64))]
     history: u64,
-    /// Entropy estimators to report: plugin, miller-madow, jackknife, chao-shen,
+    /// Entropy estimators to report: plugin, miller_madow, jackknife, chao_shen,
     /// grassberger, grassberger1988, zhang, shrinkage, nsb (comma-separated or repeated;
-    /// default: all).
+    /// default: all; `-` may stand for `_`).
     #[arg(long, value_name = "NAME", value_delimiter = ',', value_parser = parse_estimator)]
     estimator: Vec<Estimator>,
     #[command(flatten)]
@@ -213,7 +213,15 @@ fn cmd_analyze(a: AnalyzeArgs, out: &mut dyn Write) -> Result<()> {
 
 fn main() -> ExitCode {
     let started = Instant::now();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) if !e.use_stderr() => e.exit(), // --help, --version
+        Err(e) => {
+            // Clap's message (with its usage lines), user input escaped.
+            eprint!("{}", escape_controls(&e.render().to_string(), true));
+            return ExitCode::from(2);
+        }
+    };
     let mut out = std::io::stdout().lock();
     match run(cli, started, &mut out).and_then(|()| Ok(out.flush()?)) {
         Ok(()) => ExitCode::SUCCESS,
@@ -221,10 +229,26 @@ fn main() -> ExitCode {
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             // One line: the error and its causes.
-            eprintln!("error: {}", format!("{e:#}").replace('\n', " "));
+            let line = format!("{e:#}").replace('\n', " ");
+            eprintln!("error: {}", escape_controls(&line, false));
             ExitCode::from(2)
         }
     }
+}
+
+/// `text` with its control characters (from user input: a file name, a flag's value)
+/// escaped as `\u{1b}` and the like, so that a message cannot move the cursor or recolour
+/// the terminal; newlines are kept when `keep_newlines`.
+fn escape_controls(text: &str, keep_newlines: bool) -> String {
+    text.chars()
+        .map(|c| {
+            if c.is_control() && !(keep_newlines && c == '\n') {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 fn is_broken_pipe(e: &anyhow::Error) -> bool {

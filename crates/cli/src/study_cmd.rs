@@ -20,6 +20,10 @@ use crate::flags::{ConfigFile, Layer, LearnerFlag, SeedFlag};
 /// an interruption loses at most one block.
 const BLOCK_PER_THREAD: u64 = 32;
 
+/// The most worker threads a study or sweep takes (`--threads`): far above any machine's
+/// cores today, low enough that a typo cannot spawn thousands of threads.
+const MAX_THREADS: u64 = 1024;
+
 /// Exit code of an interrupted run (128 + SIGINT).
 const INTERRUPTED: i32 = 130;
 
@@ -78,8 +82,9 @@ pub struct SweepArgs {
 
 #[derive(Args, Debug)]
 struct Common {
-    /// Worker threads [default: all cores].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    /// Worker threads, 1 to 1024, never more than the trials left to run [default: all
+    /// cores].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
     threads: Option<u64>,
     /// Output directory (a shard writes into DIR/shard-I-of-N) [default: study or sweep].
     #[arg(long, value_name = "DIR")]
@@ -211,12 +216,14 @@ impl Progress {
     }
 }
 
-fn pool(threads: Option<u64>) -> Result<rayon::ThreadPool> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(t) = threads {
-        b = b.num_threads(t as usize);
-    }
-    b.build().context("cannot start the worker threads")
+/// A pool of `threads` workers (all cores when `None`), at most `left`.
+fn pool(threads: Option<u64>, left: u64) -> Result<rayon::ThreadPool> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get() as u64);
+    let n = threads.unwrap_or(cores).min(left);
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n as usize)
+        .build()
+        .context("cannot start the worker threads")
 }
 
 fn invocation(started: Instant) -> Invocation {
@@ -254,9 +261,11 @@ fn execute(
             command(held)
         );
     }
-    let pool = pool(common.threads)?;
-    install_handler()?;
     let shard = prepared.header().shard;
+    // No more threads than trials left: an idle thread only costs its start-up.
+    let left = shard.len().saturating_sub(prepared.done()).max(1);
+    let pool = pool(common.threads, left)?;
+    install_handler()?;
     let progress = Progress::new(label, shard.len(), prepared.done());
     let tick = || progress.tick();
     let opts = RunOptions {

@@ -4,6 +4,7 @@ mod analyze;
 mod bad_input;
 mod commands;
 mod config;
+mod messages;
 mod reproduce;
 mod study;
 
