@@ -29,7 +29,10 @@ fn control_characters_of_user_input_are_escaped() {
             !e.chars().any(|c| c.is_control() && c != '\n'),
             "{args:?}: raw control characters in {e:?}"
         );
-        assert!(e.contains("\\u{1b}"), "{args:?}: {e}");
+        // Clap drops escape sequences from what it echoes; our own messages escape them.
+        if args[1] != "--seed" {
+            assert!(e.contains("\\u{1b}"), "{args:?}: {e}");
+        }
     }
 }
 
@@ -38,7 +41,7 @@ fn estimator_names_are_spelled_one_way() {
     let help = crate::ok(&["analyze", "--help"]);
     let dir = tempfile::tempdir().unwrap();
     let f = dir.path().join("d.csv");
-    std::fs::write(&f, "a\nx\ny\n").unwrap();
+    std::fs::write(&f, "a\n".to_string() + &"x\ny\nx\nx\ny\n".repeat(4)).unwrap();
     let (code, e) = stderr_of(&["analyze", f.to_str().unwrap(), "--estimator", "nope"]);
     assert_eq!(code, Some(2));
     let doc = crate::json(&["analyze", f.to_str().unwrap(), "--json"]);
