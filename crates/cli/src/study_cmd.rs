@@ -9,26 +9,34 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
+use entrobot_lab::config::Sources;
 use entrobot_lab::output::Invocation;
 use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::{ConfigFile, load};
+use crate::flags::{ConfigFile, Layer, LearnerFlag, SeedFlag};
 
 /// Units per block per thread: a block is at most this many trials per thread in memory, and
 /// an interruption loses at most one block.
 const BLOCK_PER_THREAD: u64 = 32;
 
+/// The most worker threads a study or sweep takes (`--threads`): far above any machine's
+/// cores today, low enough that a typo cannot spawn thousands of threads.
+const MAX_THREADS: u64 = 1024;
+
 /// Exit code of an interrupted run (128 + SIGINT).
 const INTERRUPTED: i32 = 130;
+
+/// The trials of a study unless `--trials` says.
+const STUDY_TRIALS: u64 = 1000;
 
 #[derive(Args, Debug)]
 pub struct StudyArgs {
     #[command(flatten)]
     config: ConfigFile,
     /// Learning trials (trial i is `reproduce --trial i`).
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
-    trials: Option<u64>,
+    #[arg(long, default_value_t = STUDY_TRIALS, value_parser = clap::value_parser!(u64).range(1..))]
+    trials: u64,
     /// Frozen evaluation runs per policy R [default: evaluation.runs of the configuration,
     /// 100 unless --config sets it].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
@@ -38,11 +46,14 @@ pub struct StudyArgs {
     /// r > R is refused].
     #[arg(long, value_name = "r,r,...", value_parser = parse_ladder)]
     power_ladder: Option<Ladder>,
-    /// Master seed.
-    #[arg(long)]
-    seed: Option<u64>,
     #[command(flatten)]
-    learner: crate::LearnerFlag,
+    seed: SeedFlag,
+    #[command(flatten)]
+    learner: LearnerFlag,
+    /// Finish the interrupted study in DIR (its settings are read from DIR).
+    #[arg(long, value_name = "DIR",
+          conflicts_with_all = ["out", "shard", "config", "trials", "runs", "seed", "learner", "power_ladder"])]
+    resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
 }
@@ -55,11 +66,11 @@ pub struct SweepArgs {
     /// Base configuration under the plan's `[config]` (flags override both).
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
-    /// Trials per point (overrides the plan's `trials`).
+    /// Trials per point [default: the plan's `trials`, else 100].
     #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     trials: Option<u64>,
-    /// Master seed of every point (unless the plan sweeps `seed`).
-    #[arg(long)]
+    /// Master seed of every point, unless the plan sets or sweeps `seed` [default: 1].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(..=crate::flags::MAX_SEED))]
     seed: Option<u64>,
     /// Also decide every finding on the first r runs of each policy, for each r of this
     /// comma-separated list (point_power.csv) [default: SPEC §10's ladder of each point's
@@ -67,15 +78,20 @@ pub struct SweepArgs {
     #[arg(long, value_name = "r,r,...", value_parser = parse_ladder)]
     power_ladder: Option<Ladder>,
     #[command(flatten)]
-    learner: crate::LearnerFlag,
+    learner: LearnerFlag,
+    /// Finish the interrupted sweep in DIR (its settings are read from DIR).
+    #[arg(long, value_name = "DIR",
+          conflicts_with_all = ["out", "shard", "plan", "config", "trials", "seed", "learner", "power_ladder"])]
+    resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
 }
 
 #[derive(Args, Debug)]
 struct Common {
-    /// Worker threads [default: all cores].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    /// Worker threads, 1 to 1024, never more than the trials left to run [default: all
+    /// cores].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
     threads: Option<u64>,
     /// Output directory (a shard writes into DIR/shard-I-of-N) [default: study or sweep].
     #[arg(long, value_name = "DIR")]
@@ -84,9 +100,6 @@ struct Common {
     /// SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT choose the shard when set.
     #[arg(long, value_name = "I/N")]
     shard: Option<String>,
-    /// Finish the interrupted run in DIR (its settings are read from DIR).
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["out", "shard"])]
-    resume: Option<PathBuf>,
     /// Print the findings (and the rest of the summary) as JSON.
     #[arg(long)]
     json: bool,
@@ -220,12 +233,14 @@ impl Progress {
     }
 }
 
-fn pool(threads: Option<u64>) -> Result<rayon::ThreadPool> {
-    let mut b = rayon::ThreadPoolBuilder::new();
-    if let Some(t) = threads {
-        b = b.num_threads(t as usize);
-    }
-    b.build().context("cannot start the worker threads")
+/// A pool of `threads` workers (all cores when `None`), at most `left`.
+fn pool(threads: Option<u64>, left: u64) -> Result<rayon::ThreadPool> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get() as u64);
+    let n = threads.unwrap_or(cores).min(left);
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n as usize)
+        .build()
+        .context("cannot start the worker threads")
 }
 
 fn invocation(started: Instant) -> Invocation {
@@ -263,9 +278,11 @@ fn execute(
             command(held)
         );
     }
-    let pool = pool(common.threads)?;
-    install_handler()?;
     let shard = prepared.header().shard;
+    // No more threads than trials left: an idle thread only costs its start-up.
+    let left = shard.len().saturating_sub(prepared.done()).max(1);
+    let pool = pool(common.threads, left)?;
+    install_handler()?;
     let progress = Progress::new(label, shard.len(), prepared.done());
     let tick = || progress.tick();
     let opts = RunOptions {
@@ -351,35 +368,14 @@ fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepar
 }
 
 pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let prepared = match &a.common.resume {
-        Some(dir) => {
-            if a.config.config.is_some()
-                || a.trials.is_some()
-                || a.runs.is_some()
-                || a.seed.is_some()
-                || a.learner.learner.is_some()
-                || a.power_ladder.is_some()
-            {
-                bail!(
-                    "--resume {} reads the study's settings from that directory: give no --config, --trials, --runs, --seed, --learner or --power-ladder",
-                    dir.display()
-                );
-            }
-            study::prepare_resume(dir)
-        }
+    let prepared = match &a.resume {
+        Some(dir) => study::prepare_resume(dir),
         None => {
             // The study evaluates with the configuration's runs per policy (one number means
             // one thing everywhere: `reproduce` uses the same); --runs overrides.
-            let config = load(&a.config, |c| {
-                if let Some(s) = a.seed {
-                    c.seed = s;
-                }
-                if let Some(r) = a.runs {
-                    c.evaluation.runs = r;
-                }
-                a.learner.apply(c);
-            })?;
-            let mut job = Job::study(config, a.trials.unwrap_or(1000));
+            let runs = crate::flags::KeyFlag("evaluation.runs", "--runs", a.runs);
+            let config = a.config.load(&[&a.seed, &runs, &a.learner])?;
+            let mut job = Job::study(config.into_config(), a.trials);
             job.power_ladder = a.power_ladder.clone().map(|l| l.0);
             job.check_ladders()?;
             Ok(new_run(job, &a.common, "study")?)
@@ -389,59 +385,21 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
 }
 
 pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let prepared = match &a.common.resume {
-        Some(dir) => {
-            if a.plan.is_some()
-                || a.config.is_some()
-                || a.trials.is_some()
-                || a.seed.is_some()
-                || a.learner.learner.is_some()
-                || a.power_ladder.is_some()
-            {
-                bail!(
-                    "--resume {} reads the sweep's settings from that directory: give no plan, --config, --trials, --seed, --learner or --power-ladder",
-                    dir.display()
-                );
-            }
-            study::prepare_resume(dir)
-        }
-        None => {
-            let plan_path = a.plan.as_ref().expect("clap requires a plan");
+    let prepared = match (&a.resume, &a.plan) {
+        (Some(dir), _) => study::prepare_resume(dir),
+        (None, None) => bail!("give the sweep plan, or --resume DIR"),
+        (None, Some(plan_path)) => {
             let text = std::fs::read_to_string(plan_path)
                 .with_context(|| format!("cannot read plan {}", plan_path.display()))?;
-            let base = match &a.config {
-                Some(path) => {
-                    // Checked whole first, so its own errors name its keys.
-                    load(
-                        &ConfigFile {
-                            config: Some(path.clone()),
-                        },
-                        |_| {},
-                    )?;
-                    let text = std::fs::read_to_string(path)
-                        .with_context(|| format!("cannot read configuration {}", path.display()))?;
-                    toml::from_str(&text)
-                        .with_context(|| format!("configuration {}", path.display()))?
-                }
-                None => toml::Table::new(),
-            };
-            let mut base = base;
-            if let Some(kind) = a.learner.learner {
-                // Under the plan: a plan that sweeps learner.kind still sets it per point.
-                study::set_dotted(
-                    &mut base,
-                    "learner.kind",
-                    toml::Value::String(kind.name().into()),
-                )
-                .map_err(anyhow::Error::msg)?;
+            // Under the plan: a plan that sets or sweeps learner.kind or seed still sets them
+            // per point.
+            let mut base = Sources::new();
+            if let Some(path) = &a.config {
+                base.file(path)?;
             }
-            let plan = study::parse_plan(
-                &text,
-                &plan_path.display().to_string(),
-                base,
-                a.trials,
-                a.seed,
-            )?;
+            a.learner.apply(&mut base)?;
+            crate::flags::set_flag(&mut base, "seed", "--seed", a.seed)?;
+            let plan = study::parse_plan(&text, &plan_path.display().to_string(), &base, a.trials)?;
             let mut job = plan.job;
             job.power_ladder = a.power_ladder.clone().map(|l| l.0);
             job.check_ladders()?;

@@ -4,6 +4,8 @@ mod analyze;
 mod answer;
 mod bad_input;
 mod commands;
+mod config;
+mod messages;
 mod reproduce;
 mod study;
 

@@ -11,28 +11,18 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-use super::LANES;
+pub(crate) use crate::world::LaneConsts as Consts;
 use crate::world::{ABOUT_FACE_REWARD, POINTS_PER_CM, QUARTER_TURN_REWARD, small_sin_cos};
+
+/// How many runs the kernel steps together: two AVX-512 or four AVX2 registers of `f64`,
+/// enough independent work to hide each run's serial dependency through its pose.
+pub const LANES: usize = 16;
 
 /// The policy table entry of a RAND state.
 pub(super) const RAND: u64 = 5;
 
 /// `2^-53`: the scale of `rand`'s `f64` draws (53 random bits).
 const UNIT: f64 = 1.0 / (1u64 << 53) as f64;
-
-/// The constants of one world, as the scalar [`crate::RobotWorld`] keeps them.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Consts {
-    pub width: f64,
-    pub height: f64,
-    pub reach_x_max: f64,
-    pub reach_y_max: f64,
-    pub reach_min: f64,
-    pub offset: f64,
-    pub max_forward: f64,
-    pub forward_noise: f64,
-    pub turn_noise: f64,
-}
 
 /// The state of [`LANES`] runs, one array per quantity (structure of arrays).
 #[derive(Debug, Clone)]

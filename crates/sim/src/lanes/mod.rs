@@ -34,11 +34,6 @@
 
 mod kernel;
 
-/// The kernel's world constants, for `RobotWorld::lane_consts`.
-pub(crate) mod kernel_consts {
-    pub(crate) use super::kernel::Consts;
-}
-
 use kernel::{Consts, Lanes, RAND};
 use rand_xoshiro::rand_core::SeedableRng;
 
@@ -47,9 +42,7 @@ use crate::robot::SensorState;
 use crate::seeding::Stream;
 use crate::world::{ForwardStop, RobotWorld};
 
-/// How many runs the kernel steps together: two AVX-512 or four AVX2 registers of `f64`,
-/// enough independent work to hide each run's serial dependency through its pose.
-pub const LANES: usize = 16;
+pub use kernel::LANES;
 
 /// One run for [`rollout_lanes`]: its policy and the seeds of its two streams (as
 /// [`crate::rollout()`] takes them: `world_seed` reseeds the world, `agent_seed` seeds the

@@ -24,6 +24,21 @@ pub const QUARTER_TURN_REWARD: f64 = 2.0;
 /// Reward of a path-clearing about face (A).
 pub const ABOUT_FACE_REWARD: f64 = 1.0;
 
+/// The constants of one world as the lane kernel (`crate::lanes`) steps with them: the values
+/// [`RobotWorld`] keeps, copied out.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct LaneConsts {
+    pub width: f64,
+    pub height: f64,
+    pub reach_x_max: f64,
+    pub reach_y_max: f64,
+    pub reach_min: f64,
+    pub offset: f64,
+    pub max_forward: f64,
+    pub forward_noise: f64,
+    pub turn_noise: f64,
+}
+
 /// A turn: its nominal angle, its path-clearing reward, and the signs that give the cosine
 /// and sine of `base + e` from `(sin e, cos e)`.
 struct Turn {
@@ -164,8 +179,8 @@ impl RobotWorld {
     }
 
     /// The constants the lane kernel steps with: the same values this world steps with.
-    pub(crate) fn lane_consts(&self) -> crate::lanes::kernel_consts::Consts {
-        crate::lanes::kernel_consts::Consts {
+    pub(crate) fn lane_consts(&self) -> LaneConsts {
+        LaneConsts {
             width: self.width,
             height: self.height,
             reach_x_max: self.reach_x_max,
