@@ -21,9 +21,8 @@ use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::output::{Invocation, write_reproduction};
 use entrobot_lab::tables;
-use entrobot_sim::{LearnerKind, LearnerParams, Policy, SensorState};
+use entrobot_sim::{LearnerKind, LearnerParams, Policy};
 use flags::{ConfigFile, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, parse_learner};
-use serde_json::json;
 
 /// entrobot: does learning imply a decrease in the entropy of behaviour?
 ///
