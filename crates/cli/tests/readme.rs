@@ -346,9 +346,11 @@ fn run(dir: &Path, args: &[&str]) {
 fn check_file(dir: &Path, row: &Row, file: &str) -> Vec<String> {
     let path = dir.join(file);
     let at = format!("README line {} (`{file}`)", row.line);
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    // Read as bytes: PNGs are files of the tables too, and not UTF-8.
+    let Ok(bytes) = std::fs::read(&path) else {
         return vec![format!("{at}: not written to {}", path.display())];
     };
+    let text = String::from_utf8_lossy(&bytes);
     let mut problems = Vec::new();
     if file.ends_with(".csv") {
         let mut lines = text.lines();

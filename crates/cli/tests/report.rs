@@ -92,8 +92,14 @@ fn a_single_run_is_a_normal_run() {
         .output()
         .unwrap();
     assert!(out.status.success());
+    // One run has no spread: the measures table shows bare values, not `3.125 ± –`.
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-    assert!(html.contains("± –"));
+    assert!(
+        !html.contains("± –"),
+        "a placeholder half-width in report.html"
+    );
+    assert!(!html.contains("± 95% half-width"));
+    assert!(html.contains("each cell is the value of the single run"));
 }
 
 #[test]
