@@ -77,6 +77,38 @@ pub enum InfoError {
         /// Shape of the other one.
         right: Vec<u64>,
     },
+    /// A measure over several variables got fewer than it needs (no source for a separable
+    /// information, one series for an integration measure, …).
+    #[error("too few {what}: need at least {need}, got {got}")]
+    TooFewVariables {
+        /// What is counted (for example `"sources"`).
+        what: &'static str,
+        /// The least number the measure accepts.
+        need: usize,
+        /// The number given.
+        got: usize,
+    },
+    /// A probability vector is not a distribution: a row of a transition probability matrix or
+    /// an intervention distribution with a negative or non-finite entry, or whose entries do
+    /// not sum to 1 (within `1e-6`).
+    #[error("invalid {what} {index}: {reason}")]
+    InvalidDistribution {
+        /// Which vector (`"TPM row"`, `"intervention"`).
+        what: &'static str,
+        /// Its index (the row of a matrix; 0 for a single vector).
+        index: usize,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A partitioning (one part label per variable) is not valid: its labels must be
+    /// `0..parts`, each used at least once.
+    #[error("invalid partitioning {parts:?}: {reason}")]
+    InvalidPartition {
+        /// The labels given.
+        parts: Vec<usize>,
+        /// Why they are not a partitioning.
+        reason: &'static str,
+    },
 }
 
 /// Result alias of the crate.

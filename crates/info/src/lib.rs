@@ -3,7 +3,9 @@
 //! Information theory for discrete time series: entropy estimators over counts, block
 //! entropies, entropy rate, active information storage, excess entropy, mutual, conditional and
 //! transfer information, their local values and permutation significance, bootstrap confidence
-//! intervals, and a streaming block-count accumulator.
+//! intervals, a streaming block-count accumulator, and the rest of Inform's measures: separable
+//! information, information flow, integration, partial information decomposition,
+//! black-boxing and partitions, transition matrices and effective information.
 //!
 //! **What it is for:** measuring series of small-integer *symbols* (states, actions, …) — one
 //! series or an ensemble of independent runs of the same process. **What it is not for:** it
@@ -25,7 +27,16 @@
 //! | [`shannon`] | Shannon functions on distributions in any base (entropy, MI, CMI, KL, cross entropy, pointwise values) |
 //! | [`entropy`](mod@entropy) | entropy estimators over counts and bootstrap confidence intervals |
 //! | [`streaming`] | a fixed-memory streaming block-count accumulator ([`BlockAccumulator`]) |
+//! | [`separable`] | separable information (average and local): active information plus each source's transfer entropy |
+//! | [`flow`] | information flow between groups of variables given a background (Inform's `inform_information_flow`) |
+//! | [`integration`](mod@integration) | integration (multi-information) and the local evidence of integration over partitionings |
+//! | [`pid`](mod@pid) | partial information decomposition on the Williams–Beer redundancy lattice ([`PidLattice`]) |
+//! | [`blackbox`] | black-boxing variables with histories and futures into one, and the parts of a partitioning ([`Boxed`]) |
+//! | [`partition`] | the set partitions of `n` variables in Inform's order ([`partitions`]) |
+//! | [`tpm`] | transition probability matrices of series |
+//! | [`effective`] | effective information of a transition probability matrix under an intervention |
 //! | [`error`] | the typed error ([`InfoError`]) every fallible function returns |
+//! | `columns` (private) | aligned variables as `u64` columns, dense joint codes and their entropies |
 //! | `kernel` (private) | the window walk over runs and the vectorised dense histogram kernel |
 //! | `special` (private) | digamma, log-gamma differences and the NSB prior |
 //!
@@ -96,19 +107,39 @@
 //! # Ok::<(), info::InfoError>(())
 //! ```
 
+pub mod blackbox;
+mod columns;
 pub mod counts;
 pub mod dist;
 pub mod divergence;
+pub mod effective;
 pub mod entropy;
 pub mod error;
+pub mod flow;
+pub mod integration;
 mod kernel;
 pub mod local;
 pub mod local_entropy;
 pub mod measures;
+pub mod partition;
+pub mod pid;
+pub mod separable;
 pub mod shannon;
 mod special;
 pub mod streaming;
 pub mod symbol;
+pub mod tpm;
+
+pub use blackbox::{Boxed, black_box, black_box_parts};
+pub use effective::effective_information;
+pub use flow::information_flow;
+pub use integration::{
+    IntegrationEvidence, integration, integration_evidence, integration_evidence_part,
+};
+pub use partition::{Partitions, part_count, partitions};
+pub use pid::{PID_MAX_SOURCES, PidLattice, PidNode, pid};
+pub use separable::{local_separable_information, separable_information};
+pub use tpm::{TPM_MAX_STATES, transition_matrix};
 
 pub use counts::{DENSE_LIMIT, JointCounts};
 pub use dist::Dist;

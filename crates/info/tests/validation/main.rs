@@ -4,6 +4,8 @@ mod api;
 mod common;
 mod estimators;
 mod inform;
+mod inform_network;
 mod properties;
+mod properties_network;
 mod streaming;
 mod vectors;
