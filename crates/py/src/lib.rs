@@ -11,11 +11,13 @@
 //! | `config` | `entrobot._config` | configuration keys, validation |
 //! | `env` (`env::vector`, `env::render`) | `entrobot.env` | `RobotCore`, `VecCore`, rendering |
 //! | `info` | `entrobot.info` | the information measures on numpy arrays |
+//! | `info_multi` | `entrobot.info` | the measures over several variables (separable information, flow, integration, PID, black-boxing, TPM, effective information) |
 //! | `lab` | `entrobot.lab` | `learn`, `evaluate`, `reproduce` as JSON documents |
 
 mod config;
 mod env;
 mod info;
+mod info_multi;
 mod lab;
 
 use pyo3::exceptions::PyValueError;
@@ -31,6 +33,7 @@ fn _entrobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     config::register(m)?;
     env::register(m)?;
     info::register(m)?;
+    info_multi::register(m)?;
     lab::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The hash of the sources this extension is built from (build.rs); the Python package
