@@ -191,3 +191,25 @@ def test_effective_info_of_the_empirical_tpm_is_active_info():
     p = np.bincount(x[:-1], minlength=3) / (len(x) - 1)
     near(info.effective_info(tpm, p), info.active_info(x, 1))
     assert math.isclose(info.effective_info(np.eye(4)), 2.0)
+
+
+def test_multivariable_measures_match_dit(vectors):
+    data = json.loads((vectors / "multivariable_dit.json").read_text())
+    for c in data["pid"]:
+        by_name = {frozenset(n.sources): n for n in info.pid(c["stimulus"], c["sources"])}
+        assert len(by_name) == len(c["nodes"])
+        for n in c["nodes"]:
+            node = by_name[frozenset(tuple(s) for s in n["sources"])]
+            assert node.imin == pytest.approx(n["imin"], abs=1e-9)
+            assert node.pi == pytest.approx(n["pi"], abs=1e-9)
+    for c in data["integration"]:
+        assert info.integration(c["variables"]) == pytest.approx(c["integration"], abs=1e-9)
+    for c in data["flow"]:
+        got = info.information_flow(c["source"], c["target"], c["background"])
+        assert got == pytest.approx(c["flow"], abs=1e-9)
+    for c in data["effective_info"]:
+        got = info.effective_info(c["tpm"], c["intervention"])
+        assert got == pytest.approx(c["effective_info"], abs=1e-9)
+    for c in data["separable"]:
+        got = info.separable_info(c["sources"], c["target"], c["k"])
+        assert got == pytest.approx(c["separable_info"], abs=1e-9)

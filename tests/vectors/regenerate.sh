@@ -16,4 +16,7 @@ fi
 "$venv/bin/python" -m pip install --quiet --upgrade pip
 "$venv/bin/python" -m pip install --quiet "numpy==2.4.*" "scipy==1.17.*" "pyinform==0.2.0" \
   "dit==2.3.*" "infomeasure==0.6.3"
-exec "$venv/bin/python" tests/vectors/regenerate.py "$@"
+status=0
+"$venv/bin/python" tests/vectors/regenerate.py "$@" || status=$?
+"$venv/bin/python" tests/vectors/regenerate_multivariable.py "$@" || status=$?
+exit "$status"

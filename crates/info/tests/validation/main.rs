@@ -2,6 +2,7 @@
 
 mod api;
 mod common;
+mod dit_multivariable;
 mod estimators;
 mod inform;
 mod inform_network;
