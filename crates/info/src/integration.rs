@@ -12,11 +12,13 @@
 use crate::blackbox::box_parts;
 use crate::columns::{Column, columns, histogram, joint_codes};
 use crate::entropy::clean;
-#[cfg(doc)]
-use crate::error::InfoError;
-use crate::error::Result;
+use crate::error::{InfoError, Result};
 use crate::partition::{check_parts, partitions};
 use crate::symbol::Runs;
+
+/// The most variables [`integration_evidence`] accepts: it visits every partitioning, and
+/// there are Bell(n) of them.
+pub const INTEGRATION_MAX_VARIABLES: usize = 12;
 
 /// Local evidence of integration of `cols` for the partitioning `parts`, one value per time step.
 fn evidence_of(cols: &[Column], parts: &[usize]) -> Result<Vec<f64>> {
@@ -92,10 +94,11 @@ pub fn integration_evidence_part<R: Runs + ?Sized>(
 /// as well as the whole does.
 ///
 /// The number of partitionings is the Bell number of the number of variables (52 for 5, 4 140
-/// for 8): the cost grows accordingly.
+/// for 8): the cost grows accordingly, and at most [`INTEGRATION_MAX_VARIABLES`] are accepted.
 ///
 /// # Errors
-/// As [`integration_evidence_part`].
+/// As [`integration_evidence_part`]; [`InfoError::InvalidParameter`] for more than
+/// [`INTEGRATION_MAX_VARIABLES`] variables.
 ///
 /// ```
 /// use entrobot_info::integration_evidence;
@@ -108,6 +111,13 @@ pub fn integration_evidence_part<R: Runs + ?Sized>(
 /// ```
 pub fn integration_evidence<R: Runs + ?Sized>(vars: &[&R]) -> Result<IntegrationEvidence> {
     let cols = columns(vars, "variables", 2)?;
+    if cols.len() > INTEGRATION_MAX_VARIABLES {
+        return Err(InfoError::InvalidParameter {
+            name: "variables",
+            value: cols.len() as u64,
+            reason: "at most 12 variables (Bell(12) = 4 213 597 partitionings)",
+        });
+    }
     let len: usize = cols[0].runs.iter().map(Vec::len).sum();
     let mut ev = IntegrationEvidence {
         min: vec![f64::INFINITY; len],

@@ -82,6 +82,18 @@
 //! libinform 1.0 mixes the runs of the condition (it gives different values for two identical
 //! runs than for one); the pooled definition is used.
 //!
+//! Inform 1.0.1's own unit-test values (`tests/inform_values`, to 1e-6, its precision) are
+//! matched for the Shannon functions, relative and cross entropy, conditional TE, predictive
+//! information, separable information, information flow, integration evidence, the PID
+//! lattices and decompositions, black-boxing, partitions, transition matrices and effective
+//! information; and dit's values (`tests/vectors/multivariable_dit.json`, to 1e-9) for the
+//! Williams–Beer PID, total correlation, group CMI, effective and separable information.
+//! Differences from Inform, on purpose: black-box codes may use up to 64 bits (Inform: 30);
+//! [`pid()`] takes at most [`PID_MAX_SOURCES`] sources and orders its lattice differently (any
+//! topological order is valid; nodes are found by name with [`PidLattice::node`]);
+//! [`transition_matrix`] reports a state never left as a zero row without an error (Inform
+//! sets `INFORM_ETPMROW`), and [`effective_information`] refuses such a matrix.
+//!
 //! ## Performance
 //!
 //! Counting is the whole cost. Dense tables (up to [`DENSE_LIMIT`] states) are filled chunk by
@@ -134,7 +146,8 @@ pub use blackbox::{Boxed, black_box, black_box_parts};
 pub use effective::effective_information;
 pub use flow::information_flow;
 pub use integration::{
-    IntegrationEvidence, integration, integration_evidence, integration_evidence_part,
+    INTEGRATION_MAX_VARIABLES, IntegrationEvidence, integration, integration_evidence,
+    integration_evidence_part,
 };
 pub use partition::{Partitions, part_count, partitions};
 pub use pid::{PID_MAX_SOURCES, PidLattice, PidNode, pid};

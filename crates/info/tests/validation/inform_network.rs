@@ -489,3 +489,15 @@ fn effective_information_matches_inform() {
     assert!(info::effective_information(&id, Some(&[1.0])).is_err());
     assert!(info::effective_information(&id, Some(&[f64::NAN, 1.0])).is_err());
 }
+
+#[test]
+fn integration_evidence_is_limited_to_twelve_variables() {
+    let x = vec![0u32, 1];
+    let many = vec![&x; info::INTEGRATION_MAX_VARIABLES + 1];
+    assert!(matches!(
+        info::integration_evidence(&many),
+        Err(InfoError::InvalidParameter { .. })
+    ));
+    // the evidence for one partitioning has no such limit
+    assert!(info::integration_evidence_part(&many, None).is_ok());
+}
