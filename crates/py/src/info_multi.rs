@@ -8,7 +8,11 @@ use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-use crate::value_error;
+/// A `ValueError` with the message of a Rust error (a local copy of the crate root's, so
+/// this module imports nothing from it).
+fn value_error(e: impl std::fmt::Display) -> PyErr {
+    PyValueError::new_err(e.to_string())
+}
 
 type Var<'py> = PyReadonlyArray2<'py, u64>;
 
