@@ -84,6 +84,20 @@ proptest! {
     }
 
     #[test]
+    fn evidence_of_two_variables_is_their_local_mutual_information(v in aligned(2, 4, 40)) {
+        let refs: Vec<&Vec<u32>> = v.iter().collect();
+        let e = info::integration_evidence_part(&refs, None).unwrap();
+        let local = info::local_mutual_information(&v[0], &v[1]).unwrap();
+        prop_assert_eq!(e.len(), local.len());
+        for (a, b) in e.iter().zip(&local) {
+            prop_assert!((a - b).abs() < EPS);
+        }
+        // With two variables there is one partitioning into two parts.
+        let ev = info::integration_evidence(&refs).unwrap();
+        prop_assert_eq!(&ev.min, &ev.max);
+    }
+
+    #[test]
     fn information_flow_is_a_conditional_mutual_information(v in aligned(3, 3, 40)) {
         let (a, b, s) = (&v[0], &v[1], &v[2]);
         let f = info::information_flow(&[a], &[b], &[]).unwrap();
