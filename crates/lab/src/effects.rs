@@ -46,6 +46,13 @@ pub enum LadderError {
 
 /// SPEC §10's default ladder for `n` runs per policy: 1, 2, 5 per decade below `n`, then `n`
 /// itself (`n = 100` → 1, 2, 5, 10, 20, 50, 100; `n = 30` → 1, 2, 5, 10, 20, 30).
+///
+/// ```
+/// use entrobot_lab::effects::default_ladder;
+///
+/// assert_eq!(default_ladder(100), [1, 2, 5, 10, 20, 50, 100]);
+/// assert_eq!(default_ladder(30), [1, 2, 5, 10, 20, 30]);
+/// ```
 pub fn default_ladder(n: u64) -> Vec<u64> {
     let mut out = Vec::new();
     let mut decade = 1u64;

@@ -366,6 +366,16 @@ pub struct Reproduction {
 
 /// Runs learning trial `trial` and evaluates every policy of its history. The configuration
 /// must be valid.
+///
+/// ```
+/// use entrobot_lab::{ExperimentConfig, reproduce};
+///
+/// let mut config = ExperimentConfig::default();
+/// config.evaluation.runs = 2; // frozen runs per policy (the default is 100)
+/// let r = reproduce(&config, 0);
+/// assert_eq!(r.learning.steps.len() as u64, config.learning.moves);
+/// assert!(!r.policies.is_empty());
+/// ```
 pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
     reproduce_with(config, trial, true)
 }

@@ -18,6 +18,14 @@ pub struct Estimate {
 
 impl Estimate {
     /// The estimate of `values` (at least one).
+    ///
+    /// ```
+    /// use entrobot_lab::Estimate;
+    ///
+    /// let e = Estimate::of([1.0, 2.0, 3.0]);
+    /// assert_eq!((e.n, e.mean, e.sd), (3, 2.0, Some(1.0)));
+    /// assert_eq!(e.half_width(), Some(1.96 * (1.0 / 3f64.sqrt()))); // 1.96 · s / √n
+    /// ```
     pub fn of(values: impl IntoIterator<Item = f64>) -> Estimate {
         // Two passes over a small buffer would allocate; Welford's update is exact enough and
         // order-fixed, so results do not depend on threads.

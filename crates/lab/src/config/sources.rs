@@ -71,6 +71,19 @@ impl Serialize for Origin {
 
 /// The layers of one configuration, merged key by key (a later layer wins), with the origin
 /// of every key a layer set.
+///
+/// ```
+/// use entrobot_lab::config::{Origin, Sources};
+///
+/// let mut sources = Sources::new();
+/// sources.text("[evaluation]\nruns = 7\n", Origin::File("my.toml".into()))?;
+/// sources.set("seed", 3, Origin::Flag("--seed".into()))?;
+/// let config = sources.validate()?;
+/// assert_eq!((config.evaluation.runs, config.seed), (7, 3));
+/// assert_eq!(config.origin("evaluation.runs").to_string(), "my.toml");
+/// assert_eq!(config.origin("learning.moves").to_string(), "default");
+/// # Ok::<(), entrobot_lab::ConfigError>(())
+/// ```
 #[derive(Debug, Clone, Default)]
 pub struct Sources {
     merged: Table,
