@@ -292,24 +292,22 @@ pub fn grassberger1988_entropy(counts: &[u64]) -> f64 {
 }
 
 /// Zhang (2012) entropy, in bits: `H = Σ_{v=1}^{n−1} (1/v) Σ_i p_i Π_{j=1}^{v} (1 − (c_i − 1)/(n − j))`
-/// (infomeasure's `zhang`, dit's `entropy_1`). Cost `O(n · K_obs)`.
+/// (infomeasure's `zhang`, dit's `entropy_1`). The inner sum of a bin of count `c` telescopes
+/// to `Σ_{j=c}^{n−1} 1/j` (`= ψ(n) − ψ(c)`), so the bins are taken in decreasing count with
+/// one running tail sum: cost `O(K_obs log K_obs + n)`, not `O(n · K_obs)`.
 pub fn zhang_entropy(counts: &[u64]) -> f64 {
     occupied(counts, |n, _| {
         let nf = n as f64;
-        let mut h = 0.0;
-        for &c in counts.iter().filter(|&&c| c > 0) {
-            let p = c as f64 / nf;
-            let mut prod = 1.0;
-            let mut inner = 0.0;
-            // The product vanishes once v > n − c.
-            for v in 1..=(n - c) {
-                prod *= 1.0 - (c as f64 - 1.0) / (nf - v as f64);
-                if prod == 0.0 {
-                    break;
-                }
-                inner += prod / v as f64;
+        let mut by_count: Vec<u64> = counts.iter().copied().filter(|&c| c > 0).collect();
+        by_count.sort_unstable_by(|a, b| b.cmp(a));
+        // `tail` = Σ_{j=next}^{n−1} 1/j, summed from the smallest terms up.
+        let (mut next, mut tail, mut h) = (n, 0.0, 0.0);
+        for c in by_count {
+            while next > c {
+                next -= 1;
+                tail += 1.0 / next as f64;
             }
-            h += p * inner;
+            h += c as f64 / nf * tail;
         }
         h / LN2
     })
@@ -647,5 +645,60 @@ mod tests {
         let b = bootstrap_ci(&c, Estimator::MillerMadow, 200, 0.9, 7).unwrap();
         assert_eq!(a, b);
         assert!(a.lower <= a.estimate && a.estimate <= a.upper);
+    }
+
+    /// The Zhang estimator as the product formula computes it, `O(n · K_obs)`.
+    fn zhang_by_products(counts: &[u64]) -> f64 {
+        let n: u64 = counts.iter().sum();
+        if counts.iter().filter(|&&c| c > 0).count() <= 1 {
+            return 0.0;
+        }
+        let nf = n as f64;
+        let mut h = 0.0;
+        for &c in counts.iter().filter(|&&c| c > 0) {
+            let (mut prod, mut inner) = (1.0, 0.0);
+            for v in 1..=(n - c) {
+                prod *= 1.0 - (c as f64 - 1.0) / (nf - v as f64);
+                if prod == 0.0 {
+                    break;
+                }
+                inner += prod / v as f64;
+            }
+            h += c as f64 / nf * inner;
+        }
+        h / LN2
+    }
+
+    #[test]
+    fn zhang_equals_the_product_formula() {
+        let mut state = 12345u64;
+        let mut next = |m: u64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 33) % m
+        };
+        for _ in 0..300 {
+            let k = 1 + next(12) as usize;
+            let counts: Vec<u64> = (0..k).map(|_| next(40)).collect();
+            let (a, b) = (zhang_entropy(&counts), zhang_by_products(&counts));
+            assert!(
+                (a - b).abs() <= 1e-12 * b.max(1.0),
+                "{counts:?}: {a} vs {b}"
+            );
+        }
+        assert_eq!(zhang_entropy(&[5, 0]), 0.0);
+        assert_eq!(zhang_entropy(&[1, 1]), zhang_by_products(&[1, 1]));
+    }
+
+    #[test]
+    fn zhang_is_linear_in_distinct_labels() {
+        // 10^6 labels seen once each: the product formula takes ~10^12 steps; the tail sum
+        // takes n. Every bin's inner sum is then the harmonic number H_{n−1}.
+        let n = 1_000_000u64;
+        let counts = vec![1u64; n as usize];
+        let harmonic: f64 = (1..n).rev().map(|j| 1.0 / j as f64).sum();
+        let h = zhang_entropy(&counts);
+        assert!((h - harmonic / LN2).abs() < 1e-9, "{h}");
     }
 }
