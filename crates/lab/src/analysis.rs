@@ -9,9 +9,13 @@ use std::path::Path;
 use entrobot_info::{self as info, Ensemble, Estimator, SymbolMap};
 use serde::Serialize;
 
-/// A column with more distinct values than this, all numbers, is taken for a continuous
-/// measurement rather than labels.
-pub const MAX_LABELS: usize = 1000;
+mod sampling;
+
+use sampling::{Column, Continuity, continuity, plan_spaces};
+pub use sampling::{
+    DISTINCT_FRACTION, MAX_LABELS, MIN_DISTINCT_CONTINUOUS, MIN_OBSERVATIONS_PER_STATE, Sampling,
+    Undersampled,
+};
 
 /// What to compute.
 #[derive(Debug, Clone)]
@@ -80,6 +84,10 @@ pub struct ColumnReport {
     pub active_information: f64,
     /// `I(past k; future k)`.
     pub excess_entropy: f64,
+    /// The measures above estimated from too few observations for their joint alphabet
+    /// (see [`MIN_OBSERVATIONS_PER_STATE`]), by key; `block_entropy` has one entry per block
+    /// length (`None`: enough observations).
+    pub undersampled: BTreeMap<&'static str, Undersampled>,
 }
 
 /// The measures of an ordered pair of columns `a -> b`, in bits.
@@ -91,6 +99,9 @@ pub struct PairReport {
     pub conditional_entropy: f64,
     /// Transfer entropy from `a` to `b` with target history `k`.
     pub transfer_entropy: f64,
+    /// The measures above estimated from too few observations for their joint alphabet, by
+    /// key.
+    pub undersampled: BTreeMap<&'static str, Sampling>,
 }
 
 /// The analysis of a file.
@@ -157,13 +168,27 @@ pub enum AnalysisError {
     },
     /// A column asked for that holds continuous numbers, not labels.
     #[error(
-        "{file}: column `{name}` holds over {MAX_LABELS} distinct numbers: it looks continuous; analyze takes discrete labels (bin it first)"
+        "{file}: column `{name}` holds {why}: it looks continuous; analyze takes discrete labels (bin it first)"
     )]
     Continuous {
         /// The file.
         file: String,
         /// The column.
         name: String,
+        /// What makes it look continuous.
+        why: String,
+    },
+    /// Two columns of the header share a name.
+    #[error("{file}: the header names column `{name}` twice (fields {first} and {second})")]
+    DuplicateColumn {
+        /// The file.
+        file: String,
+        /// The name.
+        name: String,
+        /// The first field of that name, from 1.
+        first: usize,
+        /// The second.
+        second: usize,
     },
     /// Every column is continuous (or the run column).
     #[error("{file}: no column of discrete labels to analyse")]
@@ -218,6 +243,16 @@ pub fn analyze_bytes(
     if header.is_empty() || header.iter().all(String::is_empty) {
         return Err(AnalysisError::Empty { file: file.into() });
     }
+    for (second, name) in header.iter().enumerate() {
+        if let Some(first) = header[..second].iter().position(|h| h == name) {
+            return Err(AnalysisError::DuplicateColumn {
+                file: file.into(),
+                name: name.clone(),
+                first: first + 1,
+                second: second + 1,
+            });
+        }
+    }
     let mut cells: Vec<Vec<String>> = vec![Vec::new(); header.len()];
     for record in reader.records() {
         let record = record.map_err(|e| csv_error(file, &e))?;
@@ -240,40 +275,6 @@ pub fn analyze_bytes(
             })
     };
     let run_index = opts.run_column.as_deref().map(index).transpose()?;
-    let (chosen, mut skipped) = if opts.columns.is_empty() {
-        let mut chosen = Vec::new();
-        let mut skipped = Vec::new();
-        for (i, name) in header.iter().enumerate() {
-            if Some(i) == run_index {
-                continue;
-            }
-            if looks_continuous(&cells[i]) {
-                skipped.push(name.clone());
-            } else {
-                chosen.push(i);
-            }
-        }
-        (chosen, skipped)
-    } else {
-        let mut chosen = Vec::new();
-        for name in &opts.columns {
-            let i = index(name)?;
-            if looks_continuous(&cells[i]) {
-                return Err(AnalysisError::Continuous {
-                    file: file.into(),
-                    name: name.clone(),
-                });
-            }
-            if !chosen.contains(&i) {
-                chosen.push(i);
-            }
-        }
-        (chosen, Vec::new())
-    };
-    skipped.sort();
-    if chosen.is_empty() {
-        return Err(AnalysisError::NoLabels { file: file.into() });
-    }
     // Rows grouped into runs, in order of first appearance of each run label.
     let groups: Vec<Vec<usize>> = match run_index {
         None => vec![(0..rows).collect()],
@@ -287,7 +288,44 @@ pub fn analyze_bytes(
             groups
         }
     };
-    let symbols: Vec<(String, Vec<String>, Vec<Vec<u32>>)> = chosen
+    let (chosen, mut skipped) = if opts.columns.is_empty() {
+        let mut chosen = Vec::new();
+        let mut skipped = Vec::new();
+        for (i, name) in header.iter().enumerate() {
+            if Some(i) == run_index {
+                continue;
+            }
+            if continuity(&cells[i], &groups).is_some() {
+                skipped.push(name.clone());
+            } else {
+                chosen.push(i);
+            }
+        }
+        (chosen, skipped)
+    } else {
+        let mut chosen = Vec::new();
+        for name in &opts.columns {
+            let i = index(name)?;
+            // A column asked for by name is analysed unless it cannot be labels: only
+            // non-integer numbers do not refuse it (discrete levels such as 0.5, 1.5).
+            if let Some(Continuity::Distinct(why)) = continuity(&cells[i], &groups) {
+                return Err(AnalysisError::Continuous {
+                    file: file.into(),
+                    name: name.clone(),
+                    why,
+                });
+            }
+            if !chosen.contains(&i) {
+                chosen.push(i);
+            }
+        }
+        (chosen, Vec::new())
+    };
+    skipped.sort();
+    if chosen.is_empty() {
+        return Err(AnalysisError::NoLabels { file: file.into() });
+    }
+    let symbols: Vec<Column> = chosen
         .iter()
         .map(|&i| {
             let mut map = SymbolMap::new();
@@ -299,15 +337,26 @@ pub fn analyze_bytes(
             (header[i].clone(), map.labels().to_vec(), runs)
         })
         .collect();
+    drop(cells);
+
+    let k = opts.history;
+    let lengths: Vec<u64> = groups.iter().map(|g| g.len() as u64).collect();
+    // Every joint space first: an impossible one is refused before anything is counted.
+    let plans = plan_spaces(&symbols, opts.max_block, k, &lengths).map_err(|too_large| {
+        AnalysisError::Measure {
+            file: file.into(),
+            columns: too_large.0,
+            error: info::InfoError::StateSpaceTooLarge,
+        }
+    })?;
 
     let estimators = if opts.estimators.is_empty() {
         Estimator::ALL.to_vec()
     } else {
         opts.estimators.clone()
     };
-    let k = opts.history;
     let mut columns = BTreeMap::new();
-    for (name, labels, runs) in &symbols {
+    for ((name, labels, runs), plan) in symbols.iter().zip(&plans.columns) {
         let x = ensemble(runs);
         let m = |error| AnalysisError::Measure {
             file: file.into(),
@@ -329,30 +378,32 @@ pub fn analyze_bytes(
                 entropy_rate: info::entropy_rate(&x, k).map_err(m)?,
                 active_information: info::active_information(&x, k).map_err(m)?,
                 excess_entropy: info::excess_entropy(&x, k).map_err(m)?,
+                undersampled: plan.undersampled(),
             },
         );
     }
     let mut pairs = BTreeMap::new();
-    for (a, _, ra) in &symbols {
-        for (b, _, rb) in &symbols {
-            if a == b {
-                continue;
-            }
-            let (xa, xb) = (ensemble(ra), ensemble(rb));
-            let m = |error| AnalysisError::Measure {
-                file: file.into(),
-                columns: format!("columns `{a}` -> `{b}`"),
-                error,
-            };
-            pairs.insert(
-                format!("{a}->{b}"),
-                PairReport {
-                    mutual_information: info::mutual_information(&xa, &xb).map_err(m)?,
-                    conditional_entropy: info::conditional_entropy(&xb, &xa).map_err(m)?,
-                    transfer_entropy: info::transfer_entropy(&xa, &xb, k).map_err(m)?,
-                },
-            );
-        }
+    for (key, (a, b), plan) in &plans.pairs {
+        let ((_, _, ra), (_, _, rb)) = (&symbols[*a], &symbols[*b]);
+        let (xa, xb) = (ensemble(ra), ensemble(rb));
+        let m = |error| AnalysisError::Measure {
+            file: file.into(),
+            columns: format!("columns `{}` -> `{}`", symbols[*a].0, symbols[*b].0),
+            error,
+        };
+        pairs.insert(
+            key.clone(),
+            PairReport {
+                mutual_information: info::mutual_information(&xa, &xb).map_err(m)?,
+                conditional_entropy: info::conditional_entropy(&xb, &xa).map_err(m)?,
+                transfer_entropy: info::transfer_entropy(&xa, &xb, k).map_err(m)?,
+                undersampled: plan
+                    .iter()
+                    .filter(|(_, s)| s.is_undersampled())
+                    .map(|&(key, s)| (key, s))
+                    .collect(),
+            },
+        );
     }
     Ok(Analysis {
         rows,
@@ -367,7 +418,8 @@ pub fn analyze_bytes(
 
 impl Analysis {
     /// `entrobot analyze`'s text for the file named `file`: every value in bits, four
-    /// decimals.
+    /// decimals; a value estimated from fewer than [`MIN_OBSERVATIONS_PER_STATE`]
+    /// observations per joint state is marked `*` and counted in a closing note.
     pub fn text(&self, file: &str) -> String {
         use std::fmt::Write as _;
         let mut s = String::new();
@@ -379,35 +431,103 @@ impl Analysis {
         if !self.skipped.is_empty() {
             let _ = writeln!(s, "skipped (continuous): {}", self.skipped.join(", "));
         }
+        let mark = |flag: Option<&Sampling>| match flag {
+            Some(f) => format!(
+                "*  ({} joint states, {} observations)",
+                f.joint_states, f.observations
+            ),
+            None => String::new(),
+        };
         for name in &self.order {
             let c = &self.columns[name];
+            let one = |key: &str| match c.undersampled.get(key) {
+                Some(Undersampled::One(f)) => Some(*f),
+                _ => None,
+            };
             let _ = writeln!(s, "\n{name} ({} labels)", c.alphabet);
             let est: Vec<String> = c
                 .entropy
                 .iter()
                 .map(|(k, v)| format!("{k} {v:.4}"))
                 .collect();
-            let _ = writeln!(s, "  H            {}", est.join(", "));
-            let blocks: Vec<String> = c.block_entropy.iter().map(|v| format!("{v:.4}")).collect();
+            let _ = writeln!(
+                s,
+                "  H            {}{}",
+                est.join(", "),
+                mark(one("entropy").as_ref())
+            );
+            let blocks_flags = match c.undersampled.get("block_entropy") {
+                Some(Undersampled::Blocks(b)) => b.clone(),
+                _ => Vec::new(),
+            };
+            let blocks: Vec<String> = c
+                .block_entropy
+                .iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    let star = blocks_flags.get(i).is_some_and(Option::is_some);
+                    format!("{v:.4}{}", if star { "*" } else { "" })
+                })
+                .collect();
             let _ = writeln!(
                 s,
                 "  H(1..{})      {}",
                 c.block_entropy.len(),
                 blocks.join(" ")
             );
-            let _ = writeln!(s, "  entropy rate {:.4}", c.entropy_rate);
-            let _ = writeln!(s, "  active info  {:.4}", c.active_information);
-            let _ = writeln!(s, "  excess       {:.4}", c.excess_entropy);
+            let _ = writeln!(
+                s,
+                "  entropy rate {:.4}{}",
+                c.entropy_rate,
+                mark(one("entropy_rate").as_ref())
+            );
+            let _ = writeln!(
+                s,
+                "  active info  {:.4}{}",
+                c.active_information,
+                mark(one("active_information").as_ref())
+            );
+            let _ = writeln!(
+                s,
+                "  excess       {:.4}{}",
+                c.excess_entropy,
+                mark(one("excess_entropy").as_ref())
+            );
         }
         if !self.pairs.is_empty() {
-            let _ = writeln!(s, "\npair        I(a;b)   H(b|a)   TE(a->b)");
+            let w = self
+                .pairs
+                .keys()
+                .map(|k| k.chars().count())
+                .max()
+                .unwrap_or(0)
+                .max(11);
+            let _ = writeln!(s, "\n{:<w$} I(a;b)    H(b|a)    TE(a->b)", "pair");
             for (name, p) in &self.pairs {
+                let cell = |key: &str, v: f64| {
+                    let star = if p.undersampled.contains_key(key) {
+                        "*"
+                    } else {
+                        " "
+                    };
+                    format!("{v:.4}{star}")
+                };
                 let _ = writeln!(
                     s,
-                    "{name:<11} {:.4}   {:.4}   {:.4}",
-                    p.mutual_information, p.conditional_entropy, p.transfer_entropy
+                    "{name:<w$} {}   {}   {}",
+                    cell("mutual_information", p.mutual_information),
+                    cell("conditional_entropy", p.conditional_entropy),
+                    cell("transfer_entropy", p.transfer_entropy)
                 );
             }
+        }
+        if self.columns.values().any(|c| !c.undersampled.is_empty())
+            || self.pairs.values().any(|p| !p.undersampled.is_empty())
+        {
+            let _ = writeln!(
+                s,
+                "\n* undersampled: fewer than {MIN_OBSERVATIONS_PER_STATE} observations per joint state (the product of the variables' alphabets); such values are biased (entropies low, informations high)"
+            );
         }
         s
     }
@@ -415,19 +535,6 @@ impl Analysis {
 
 fn ensemble(runs: &[Vec<u32>]) -> Ensemble<'_, u32> {
     Ensemble::new(runs.iter().map(Vec::as_slice).collect())
-}
-
-/// More than [`MAX_LABELS`] distinct values, all of them numbers.
-fn looks_continuous(values: &[String]) -> bool {
-    let mut distinct = std::collections::HashSet::new();
-    for v in values {
-        distinct.insert(v.as_str());
-        if distinct.len() > MAX_LABELS {
-            return distinct.iter().all(|v| v.parse::<f64>().is_ok())
-                && values.iter().all(|v| v.parse::<f64>().is_ok());
-        }
-    }
-    false
 }
 
 fn csv_error(file: &str, e: &csv::Error) -> AnalysisError {
@@ -523,5 +630,148 @@ mod tests {
             Some(Estimator::MillerMadow)
         );
         assert_eq!(parse_estimator("nope"), None);
+    }
+
+    /// `t, x, state, label` rows like a learning.csv: a counter, a measurement and labels.
+    fn trajectory(rows: usize) -> String {
+        let mut text = String::from("t,x,state,label\n");
+        for i in 0..rows {
+            let label = ["F", "L", "R"][i % 3];
+            text.push_str(&format!("{i},{:.3},{},{label}\n", i as f64 * 0.37, i % 4));
+        }
+        text
+    }
+
+    #[test]
+    fn counters_and_measurements_are_continuous_in_small_files() {
+        let a = run(&trajectory(100), &AnalysisOptions::default()).unwrap();
+        assert_eq!(a.skipped, vec!["t".to_string(), "x".to_string()]);
+        assert_eq!(a.order, vec!["state".to_string(), "label".to_string()]);
+        // Within runs: `t` restarts in each run and is still a counter.
+        let mut text = String::from("run,t,s\n");
+        for r in 0..4 {
+            for t in 0..30 {
+                text.push_str(&format!("{r},{t},{}\n", t % 3));
+            }
+        }
+        let opts = AnalysisOptions {
+            run_column: Some("run".into()),
+            ..AnalysisOptions::default()
+        };
+        let a = run(&text, &opts).unwrap();
+        assert_eq!(a.skipped, vec!["t".to_string()]);
+        // Asked for by name, a counter is refused with the reason; discrete levels are not.
+        let opts = AnalysisOptions {
+            columns: vec!["t".into()],
+            ..AnalysisOptions::default()
+        };
+        let e = run(&trajectory(100), &opts).unwrap_err().to_string();
+        assert!(e.contains("100 distinct numbers in 100 rows"), "{e}");
+        let levels = "r,s\n0.5,a\n1.5,b\n0.5,a\n2.5,b\n";
+        assert_eq!(
+            run(levels, &AnalysisOptions::default()).unwrap().skipped,
+            ["r"]
+        );
+        let opts = AnalysisOptions {
+            columns: vec!["r".into()],
+            ..AnalysisOptions::default()
+        };
+        assert_eq!(run(levels, &opts).unwrap().columns["r"].alphabet, 3);
+        // A tiny file of integers is labels.
+        let short = AnalysisOptions {
+            max_block: 2,
+            ..AnalysisOptions::default()
+        };
+        let a = run("a\n1\n2\n3\n", &short).unwrap();
+        assert!(a.skipped.is_empty() && a.columns.contains_key("a"));
+    }
+
+    #[test]
+    fn duplicate_column_names_are_refused() {
+        let e = run("a,b,a\n1,2,3\n", &AnalysisOptions::default())
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "t.csv: the header names column `a` twice (fields 1 and 3)"
+        );
+    }
+
+    #[test]
+    fn measures_with_few_observations_per_state_are_marked() {
+        // 30 rows of a binary column: H(1) has 2 states for 30 observations (enough), H(2) 4
+        // for 29 windows, the pair 4 for 30 and TE(a->b) 8 for 29 (too few).
+        let mut text = String::from("a,b\n");
+        for i in 0..30 {
+            text.push_str(&format!(
+                "{},{}\n",
+                ["p", "q"][(i * 7 / 3) % 2],
+                ["u", "v"][i % 2]
+            ));
+        }
+        let opts = AnalysisOptions {
+            max_block: 3,
+            ..AnalysisOptions::default()
+        };
+        let a = run(&text, &opts).unwrap();
+        let c = &a.columns["a"];
+        let s = |joint_states, observations| Sampling {
+            joint_states,
+            observations,
+        };
+        assert!(!c.undersampled.contains_key("entropy"));
+        assert_eq!(
+            c.undersampled["block_entropy"],
+            Undersampled::Blocks(vec![None, Some(s(4, 29)), Some(s(8, 28))])
+        );
+        assert_eq!(c.undersampled["entropy_rate"], Undersampled::One(s(4, 29)));
+        let p = &a.pairs["a->b"];
+        assert_eq!(p.undersampled["transfer_entropy"], s(8, 29));
+        assert_eq!(p.undersampled["mutual_information"], s(4, 30));
+        let text = a.text("t.csv");
+        assert!(text.contains("* undersampled"), "{text}");
+        assert!(text.contains("(4 joint states, 29 observations)"), "{text}");
+        // Enough rows: nothing marked.
+        let long: String = text_rows(2000);
+        let a = run(&long, &AnalysisOptions::default()).unwrap();
+        assert!(
+            a.columns["a"].undersampled.is_empty(),
+            "{:?}",
+            a.columns["a"].undersampled
+        );
+        assert!(!a.text("t.csv").contains("undersampled"));
+    }
+
+    fn text_rows(n: usize) -> String {
+        let mut text = String::from("a\n");
+        for i in 0..n {
+            text.push_str(["p\n", "q\n"][(i * i / 3) % 2]);
+        }
+        text
+    }
+
+    #[test]
+    fn impossible_joint_spaces_are_refused_before_counting() {
+        // 3000 labels: 3000^5 < 2^64 < 3000^6. The refusal names the first impossible
+        // measure, which the toolkit would reach only after counting H(1) … H(5).
+        let mut text = String::from("a\n");
+        for i in 0..3000 {
+            text.push_str(&format!("l{i}\n"));
+        }
+        let opts = AnalysisOptions {
+            max_block: 32,
+            ..AnalysisOptions::default()
+        };
+        let e = run(&text, &opts).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "t.csv: column `a` (3000 labels): block entropy H(6): state space too large: more than 2^64 joint states"
+        );
+        let opts = AnalysisOptions {
+            history: 3,
+            ..AnalysisOptions::default()
+        };
+        let e = run(&text, &opts).unwrap_err().to_string();
+        assert!(e.contains("excess entropy with history k = 3"), "{e}");
     }
 }
