@@ -13,6 +13,55 @@ use serde::Serialize;
 /// configuration run can be written back as a file.
 pub(crate) const MAX_SEED: u64 = i64::MAX as u64;
 
+/// The most worker threads a study or sweep takes (`--threads`): far above any machine's
+/// cores today, low enough that a typo cannot spawn thousands of threads.
+pub(crate) const MAX_THREADS: u64 = 1024;
+
+/// A whole number from `min` to `max`, or a message in words: "must be at least 1" (clap
+/// prefixes the flag and the value given).
+pub(crate) fn in_range(text: &str, min: u64, max: u64) -> Result<u64, String> {
+    let t = text.trim();
+    let n: i128 = match t.strip_prefix('+').unwrap_or(t).parse() {
+        Ok(n) => n,
+        // Too long for i128 (but all digits): far above any bound.
+        Err(_)
+            if !t.is_empty()
+                && t.trim_start_matches('-')
+                    .bytes()
+                    .all(|b| b.is_ascii_digit()) =>
+        {
+            if t.starts_with('-') {
+                i128::MIN
+            } else {
+                i128::MAX
+            }
+        }
+        Err(_) => return Err("not a whole number".to_string()),
+    };
+    if n < min as i128 {
+        Err(format!("must be at least {min}"))
+    } else if n > max as i128 {
+        Err(format!("must be at most {max}"))
+    } else {
+        Ok(n as u64)
+    }
+}
+
+/// A count flag: a whole number, at least 1.
+pub(crate) fn at_least_one(text: &str) -> Result<u64, String> {
+    in_range(text, 1, u64::MAX)
+}
+
+/// `--seed`: 0 to [`MAX_SEED`].
+pub(crate) fn seed(text: &str) -> Result<u64, String> {
+    in_range(text, 0, MAX_SEED)
+}
+
+/// `--threads`: 1 to [`MAX_THREADS`].
+pub(crate) fn threads(text: &str) -> Result<u64, String> {
+    in_range(text, 1, MAX_THREADS)
+}
+
 /// A flag that sets configuration keys.
 pub(crate) trait Layer {
     /// Adds this flag's layer (nothing when the flag is absent).
@@ -67,7 +116,8 @@ impl ConfigFile {
 #[derive(Args, Debug)]
 pub(crate) struct LearnerFlag {
     /// The learner: paper, monte-carlo, q-learning, sarsa or expected-sarsa (its keys come from the
-    /// configuration's `[learner]` section; see `entrobot config --learner NAME`).
+    /// configuration's `[learner]` section; see `entrobot config --learner NAME`) [default:
+    /// learner.kind of --config, else paper].
     #[arg(long, value_name = "NAME", value_parser = parse_learner)]
     pub(crate) learner: Option<LearnerKind>,
 }
@@ -94,7 +144,7 @@ pub(crate) fn parse_learner(name: &str) -> Result<LearnerKind, String> {
 #[derive(Args, Debug)]
 pub(crate) struct SeedFlag {
     /// Master seed (0 to 2^63 − 1) [default: seed of --config, else 1].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(..=MAX_SEED))]
+    #[arg(long, value_parser = seed, allow_negative_numbers = true)]
     pub(crate) seed: Option<u64>,
 }
 
@@ -109,7 +159,7 @@ impl Layer for SeedFlag {
 pub(crate) struct RunsFlag {
     /// Frozen evaluation runs per policy (1 is the paper's protocol) [default:
     /// evaluation.runs of --config, else 100].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = at_least_one, allow_negative_numbers = true)]
     pub(crate) runs: Option<u64>,
 }
 

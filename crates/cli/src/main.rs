@@ -21,7 +21,7 @@ use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::output::{Invocation, write_reproduction};
 use entrobot_lab::tables;
-use entrobot_sim::{LearnerKind, LearnerParams, Policy, SensorState};
+use entrobot_sim::{LearnerKind, LearnerParams, Policy};
 use flags::{ConfigFile, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, parse_learner};
 use serde_json::json;
 
@@ -80,8 +80,12 @@ struct ReproduceArgs {
     out: PathBuf,
     /// Also print the measures beyond the paper's: Miller–Madow entropies, H(A|S), I(S;A),
     /// block entropies and the action sequence's entropy rate and excess entropy.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "json")]
     wide: bool,
+    /// Print the policies with their measures, the findings and the comparison with the
+    /// paper as JSON instead of text (the files are written all the same).
+    #[arg(long)]
+    json: bool,
 }
 
 #[derive(Args, Debug)]
@@ -92,8 +96,12 @@ struct LearnArgs {
     learner: LearnerFlag,
     #[command(flatten)]
     seed: SeedFlag,
+    /// The learning trial's index: its random streams (trial i of a study with this seed;
+    /// `reproduce --trial i` evaluates the same trial).
+    #[arg(long, default_value_t = 0)]
+    trial: u64,
     /// Moves in the learning trial [default: learning.moves of --config, else 502].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     moves: Option<u64>,
     #[command(flatten)]
     json: JsonFlag,
@@ -111,7 +119,7 @@ struct EvaluateArgs {
     #[command(flatten)]
     runs: RunsFlag,
     /// Moves per run [default: evaluation.moves of --config, else 200].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     moves: Option<u64>,
     #[command(flatten)]
     seed: SeedFlag,
@@ -136,10 +144,10 @@ struct BenchArgs {
     learner: LearnerFlag,
     /// Moves per measurement of each loop (evaluation in 5 parts; learning in trials of
     /// --learning-moves).
-    #[arg(long, default_value_t = 20_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 20_000_000, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     moves: u64,
     /// Moves per learning trial (trials 0, 1, … are run until --moves moves were learned).
-    #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 1_000_000, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     learning_moves: u64,
     #[command(flatten)]
     json: JsonFlag,
@@ -163,7 +171,7 @@ struct AnalyzeArgs {
     /// History k of the entropy rate, active information, excess entropy and transfer
     /// entropy.
     #[arg(long, value_name = "K", default_value_t = 1,
-          value_parser = clap::value_parser!(u64).range(1..64))]
+          value_parser = parse_history, allow_negative_numbers = true)]
     history: u64,
     /// Entropy estimators to report: plugin, miller_madow, jackknife, chao_shen,
     /// grassberger, grassberger1988, zhang, shrinkage, nsb (comma-separated or repeated;
@@ -172,6 +180,10 @@ struct AnalyzeArgs {
     estimator: Vec<Estimator>,
     #[command(flatten)]
     json: JsonFlag,
+}
+
+fn parse_history(s: &str) -> Result<u64, String> {
+    flags::in_range(s, 1, 63)
 }
 
 fn parse_block(s: &str) -> Result<usize, String> {
@@ -285,10 +297,44 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
     let config = a.config.load(&[&a.seed, &a.runs, &a.learner])?;
     check_out_dir(&a.out)?;
     let rep = reproduce(&config, a.trial);
-    let trial = if a.trial == 0 {
+    if !a.json {
+        print_reproduction(&rep, a.wide, out)?;
+    }
+    let invocation = Invocation {
+        command_line: std::env::args().collect(),
+        wall_time_s: started.elapsed().as_secs_f64(),
+    };
+    write_reproduction(&a.out, &rep, invocation)?;
+    // Figures, report.html and replay.html, read back from the files just written.
+    report_cmd::write_report(&a.out)?;
+    // The closing lines: how this trial compares with the paper's, and where to look next
+    // (the same lines as findings.json's `comparison`, which the report shows).
+    let comparison =
+        entrobot_lab::comparison::compare(&config, a.trial, &rep.learning.history.records);
+    if a.json {
+        let doc = documents::reproduction_document(&rep, &comparison, &a.out.display().to_string());
+        writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
+        return Ok(());
+    }
+    writeln!(out, "\nResults written to {}/\n", a.out.display())?;
+    for line in &comparison.lines {
+        writeln!(out, "{line}")?;
+    }
+    Ok(())
+}
+
+/// `reproduce`'s text before its files are written: the policy table, the measures table
+/// (with `--wide` the measures beyond the paper's) and the findings.
+fn print_reproduction(
+    rep: &entrobot_lab::experiment::Reproduction,
+    wide: bool,
+    out: &mut dyn Write,
+) -> Result<()> {
+    let config = &rep.config;
+    let trial = if rep.trial == 0 {
         String::new()
     } else {
-        format!("trial {}, ", a.trial)
+        format!("trial {}, ", rep.trial)
     };
     writeln!(
         out,
@@ -302,36 +348,18 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
         "{}\n",
         tables::policy_table(&rep.learning.history, &rep.learning.visited)
     )?;
-    writeln!(
-        out,
-        "Measures over {} frozen runs of {} moves per policy\n(mean ± 95% half-width; entropies in bits, total reward in points)\n",
-        config.evaluation.runs, config.evaluation.moves
-    )?;
-    writeln!(out, "{}\n", tables::measures_table(&rep))?;
-    if a.wide {
+    let (runs, what) = tables::runs_caption(config.evaluation.runs, config.evaluation.moves);
+    writeln!(out, "Measures over {runs} per policy\n({what})\n")?;
+    writeln!(out, "{}\n", tables::measures_table(rep))?;
+    if wide {
         writeln!(
             out,
             "Measures beyond the paper (means over runs, bits; intervals in summary.csv)\n"
         )?;
-        writeln!(out, "{}", tables::sequence_tables(&rep))?;
+        writeln!(out, "{}", tables::sequence_tables(rep))?;
     }
     writeln!(out, "Findings (SPEC §9)\n")?;
     write!(out, "{}", tables::findings_text(&rep.findings))?;
-    let invocation = Invocation {
-        command_line: std::env::args().collect(),
-        wall_time_s: started.elapsed().as_secs_f64(),
-    };
-    write_reproduction(&a.out, &rep, invocation)?;
-    // Figures, report.html and replay.html, read back from the files just written.
-    report_cmd::write_report(&a.out)?;
-    writeln!(out, "\nResults written to {}/\n", a.out.display())?;
-    // The closing lines: how this trial compares with the paper's, and where to look next
-    // (the same lines as findings.json's `comparison`, which the report shows).
-    let comparison =
-        entrobot_lab::comparison::compare(&config, a.trial, &rep.learning.history.records);
-    for line in &comparison.lines {
-        writeln!(out, "{line}")?;
-    }
     Ok(())
 }
 
@@ -346,15 +374,21 @@ fn check_out_dir(dir: &Path) -> Result<()> {
 fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
     let moves = KeyFlag("learning.moves", "--moves", a.moves);
     let config = a.config.load(&[&a.seed, &moves, &a.learner])?;
-    let trial = learning_trial(&config, 0);
+    let trial = learning_trial(&config, a.trial);
     let history = &trial.history;
     if a.json.json {
-        let doc = documents::learning_document(&config, &trial);
+        let mut doc = documents::learning_document(&config, &trial);
+        doc["trial"] = json!(a.trial);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
+        let index = if a.trial == 0 {
+            String::new()
+        } else {
+            format!("trial {}, ", a.trial)
+        };
         writeln!(
             out,
-            "Learning trial (seed {}, {} moves): {} policies\n",
+            "Learning trial (seed {}, {index}{} moves): {} policies\n",
             config.seed,
             config.learning.moves,
             history.records.len()
@@ -384,6 +418,16 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
 
 fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
     let config = a.config.load(&[&a.learner])?;
+    let min = entrobot_lab::bench::min_moves(&config);
+    if a.moves < min {
+        anyhow::bail!(
+            "--moves {}: too few to time; give at least {min} ({} parts of {} runs of {} moves, one run per lane)",
+            a.moves,
+            entrobot_lab::bench::PARTS,
+            entrobot_sim::lanes::LANES,
+            config.evaluation.moves
+        );
+    }
     let r = entrobot_lab::bench::measure(&config, a.moves, a.learning_moves);
     let learning_rate = r.learning_moves_per_s;
     let (trials, policies, learned) = (r.learning_trials, r.learning_policies, &r.learned_policy);

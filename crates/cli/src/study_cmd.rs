@@ -14,15 +14,11 @@ use entrobot_lab::output::Invocation;
 use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::flags::{ConfigFile, Layer, LearnerFlag, SeedFlag};
+use crate::flags::{self, ConfigFile, Layer, LearnerFlag, SeedFlag};
 
 /// Units per block per thread: a block is at most this many trials per thread in memory, and
 /// an interruption loses at most one block.
 const BLOCK_PER_THREAD: u64 = 32;
-
-/// The most worker threads a study or sweep takes (`--threads`): far above any machine's
-/// cores today, low enough that a typo cannot spawn thousands of threads.
-const MAX_THREADS: u64 = 1024;
 
 /// Exit code of an interrupted run (128 + SIGINT).
 const INTERRUPTED: i32 = 130;
@@ -35,11 +31,11 @@ pub struct StudyArgs {
     #[command(flatten)]
     config: ConfigFile,
     /// Learning trials (trial i is `reproduce --trial i`).
-    #[arg(long, default_value_t = STUDY_TRIALS, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = STUDY_TRIALS, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     trials: u64,
     /// Frozen evaluation runs per policy R [default: evaluation.runs of the configuration,
     /// 100 unless --config sets it].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     runs: Option<u64>,
     /// Also decide every finding on the first r runs of each policy, for each r of this
     /// comma-separated list (power.csv) [default: 1, 2, 5, 10, 20, 50, … below R, and R;
@@ -67,10 +63,10 @@ pub struct SweepArgs {
     #[arg(long, value_name = "FILE")]
     config: Option<PathBuf>,
     /// Trials per point [default: the plan's `trials`, else 100].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_parser = flags::at_least_one, allow_negative_numbers = true)]
     trials: Option<u64>,
     /// Master seed of every point, unless the plan sets or sweeps `seed` [default: 1].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(..=crate::flags::MAX_SEED))]
+    #[arg(long, value_parser = flags::seed, allow_negative_numbers = true)]
     seed: Option<u64>,
     /// Also decide every finding on the first r runs of each policy, for each r of this
     /// comma-separated list (point_power.csv) [default: SPEC §10's ladder of each point's
@@ -91,23 +87,27 @@ pub struct SweepArgs {
 struct Common {
     /// Worker threads, 1 to 1024, never more than the trials left to run [default: all
     /// cores].
-    #[arg(long, value_parser = clap::value_parser!(u64).range(1..=MAX_THREADS))]
+    #[arg(long, value_parser = flags::threads, allow_negative_numbers = true)]
     threads: Option<u64>,
-    /// Output directory (a shard writes into DIR/shard-I-of-N) [default: study or sweep].
+    /// Output directory (a shard writes into DIR/shard-I-of-N) [default: `study` for a study,
+    /// `sweep` for a sweep].
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// Run only shard I of N (from 1); without it, Slurm's SLURM_ARRAY_TASK_ID,
     /// SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT choose the shard when set.
     #[arg(long, value_name = "I/N")]
     shard: Option<String>,
-    /// Print the findings (and the rest of the summary) as JSON.
+    /// Print the findings (and the rest of the summary) as JSON; a sweep prints the points
+    /// and, under `results`, each point's summary as a study prints it, with its `point` and
+    /// `params`.
     #[arg(long)]
     json: bool,
 }
 
 #[derive(Args, Debug)]
 pub struct MergeArgs {
-    /// Shard directories of one study or sweep.
+    /// Shard directories of one study or sweep, or a directory holding them
+    /// (`shard-*-of-N`, as shard runs sharing one --out write them).
     #[arg(value_name = "DIR", required = true)]
     dirs: Vec<PathBuf>,
     /// Output directory.
@@ -171,13 +171,36 @@ fn resolve_shard(flag: Option<&str>) -> Result<Option<(u64, u64)>> {
     Ok(Some((id - min + 1, count)))
 }
 
-/// Progress on stderr: a bar on a terminal, plain lines every few seconds otherwise.
+/// A rate of `unit` per second with the precision it deserves: `648 trials/s`,
+/// `1.2 k trials/s`, `12 k trials/s`, `3.4 M moves/s`, `6.5 trials/s`, `0.50 trials/s` (two
+/// significant digits at least, never a long tail of decimals).
+pub(crate) fn rate_text(per_s: f64, unit: &str) -> String {
+    if !per_s.is_finite() || per_s <= 0.0 {
+        return format!("0 {unit}/s");
+    }
+    let (v, prefix) = [(1e12, "T "), (1e9, "G "), (1e6, "M "), (1e3, "k ")]
+        .into_iter()
+        .find(|&(scale, _)| per_s >= scale)
+        .map_or((per_s, ""), |(scale, p)| (per_s / scale, p));
+    let decimals = if v >= 10.0 {
+        0
+    } else if v >= 1.0 {
+        1
+    } else {
+        2
+    };
+    format!("{v:.decimals$} {prefix}{unit}/s")
+}
+
+/// Progress on stderr: a bar on a terminal, plain lines every few seconds otherwise. Rates
+/// count only the trials and moves of this process (not those a resumed run found done).
 struct Progress {
     bar: Option<ProgressBar>,
     label: &'static str,
     total: u64,
     initial: u64,
     done: AtomicU64,
+    moves: AtomicU64,
     started: Instant,
     last_line: Mutex<Instant>,
 }
@@ -187,9 +210,17 @@ impl Progress {
         let bar = std::io::stderr().is_terminal().then(|| {
             let b = ProgressBar::new(total).with_style(
                 ProgressStyle::with_template(
-                    "{prefix} [{elapsed_precise}] {wide_bar} {pos}/{len} trials  {per_sec}  ETA {eta}",
+                    "{prefix} [{elapsed_precise}] {wide_bar} {pos}/{len} trials  {rate}  ETA {eta}",
                 )
-                .expect("a valid template"),
+                .expect("a valid template")
+                .with_key(
+                    "rate",
+                    move |state: &indicatif::ProgressState, w: &mut dyn std::fmt::Write| {
+                        let run = state.pos().saturating_sub(initial) as f64;
+                        let secs = state.elapsed().as_secs_f64().max(1e-9);
+                        let _ = w.write_str(&rate_text(run / secs, "trials"));
+                    },
+                ),
             );
             b.set_prefix(label);
             b.set_position(initial);
@@ -202,12 +233,15 @@ impl Progress {
             total,
             initial,
             done: AtomicU64::new(initial),
+            moves: AtomicU64::new(0),
             started: Instant::now(),
             last_line: Mutex::new(Instant::now()),
         }
     }
 
-    fn tick(&self) {
+    /// One trial of `moves` simulated moves done.
+    fn tick(&self, moves: u64) {
+        self.moves.fetch_add(moves, Ordering::Relaxed);
         let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
         if let Some(b) = &self.bar {
             b.inc(1);
@@ -220,10 +254,20 @@ impl Progress {
             let rate = (done - self.initial) as f64 / secs.max(1e-9);
             let eta = (self.total - done) as f64 / rate.max(1e-9);
             eprintln!(
-                "{}: {done}/{} trials, {rate:.1} trials/s, ETA {eta:.0} s",
-                self.label, self.total
+                "{}: {done}/{} trials, {}, ETA {eta:.0} s",
+                self.label,
+                self.total,
+                rate_text(rate, "trials")
             );
         }
+    }
+
+    /// Trials and moves this process ran.
+    fn this_process(&self) -> (u64, u64) {
+        (
+            self.done.load(Ordering::Relaxed) - self.initial,
+            self.moves.load(Ordering::Relaxed),
+        )
     }
 
     fn finish(&self) {
@@ -284,7 +328,7 @@ fn execute(
     let pool = pool(common.threads, left)?;
     install_handler()?;
     let progress = Progress::new(label, shard.len(), prepared.done());
-    let tick = || progress.tick();
+    let tick = |moves| progress.tick(moves);
     let opts = RunOptions {
         block: BLOCK_PER_THREAD * pool.current_num_threads() as u64,
         stop: &STOP,
@@ -306,11 +350,16 @@ fn execute(
     figures(&finished, &dir)?;
     print_finished(&finished, &dir, common.json, out)?;
     let seconds = started.elapsed().as_secs_f64();
+    let (ran, moves) = progress.this_process();
+    let resumed = if ran < shard.len() {
+        format!(" ({} were recorded before)", shard.len() - ran)
+    } else {
+        String::new()
+    };
     eprintln!(
-        "{label}: {} trials done in {seconds:.2} s ({} simulated moves, {:.1} M moves/s on {} threads)",
+        "{label}: {} trials done{resumed}; this run: {ran} trials in {seconds:.2} s ({moves} simulated moves, {} on {} threads)",
         shard.len(),
-        finished.simulated_moves,
-        finished.simulated_moves as f64 / seconds / 1e6,
+        rate_text(moves as f64 / seconds, "moves"),
         pool.current_num_threads()
     );
     Ok(())
@@ -409,8 +458,73 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
     execute(prepared, &a.common, JobKind::Sweep, started, out)
 }
 
+/// The shard directories `dirs` name: each one itself, or for a directory that holds no
+/// records of its own, the `shard-I-of-N` directories in it, by `I`.
+fn shard_dirs(dirs: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut all = Vec::new();
+    for dir in dirs {
+        if !dir.is_dir() || dir.join(study::RECORDS_FILE).exists() {
+            all.push(dir.clone());
+            continue;
+        }
+        let entries =
+            std::fs::read_dir(dir).with_context(|| format!("cannot read {}", dir.display()))?;
+        let mut shards: Vec<(u64, u64, PathBuf)> = Vec::new();
+        for entry in entries {
+            let entry = entry.with_context(|| format!("cannot read {}", dir.display()))?;
+            let name = entry.file_name();
+            let Some((i, n)) = name.to_str().and_then(shard_name) else {
+                continue;
+            };
+            if entry.path().is_dir() {
+                shards.push((n, i, entry.path()));
+            }
+        }
+        if shards.is_empty() {
+            // Not a shard and holds none: merge says what is missing.
+            all.push(dir.clone());
+        } else {
+            shards.sort();
+            all.extend(shards.into_iter().map(|(_, _, p)| p));
+        }
+    }
+    Ok(all)
+}
+
+/// `(I, N)` of a directory named `shard-I-of-N`.
+fn shard_name(name: &str) -> Option<(u64, u64)> {
+    let (i, n) = name.strip_prefix("shard-")?.split_once("-of-")?;
+    let all_digits = |t: &str| !t.is_empty() && t.bytes().all(|b| b.is_ascii_digit());
+    (all_digits(i) && all_digits(n)).then(|| Some((i.parse().ok()?, n.parse().ok()?)))?
+}
+
 pub fn cmd_merge(a: MergeArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let finished = study::merge(&a.dirs, &a.out, invocation(started))?;
+    let dirs = shard_dirs(&a.dirs)?;
+    let finished = study::merge(&dirs, &a.out, invocation(started))?;
     figures(&finished, &a.out)?;
     print_finished(&finished, &a.out, a.json, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{rate_text, shard_name};
+
+    #[test]
+    fn rates_print_with_sensible_precision() {
+        assert_eq!(rate_text(648.3518, "trials"), "648 trials/s");
+        assert_eq!(rate_text(1234.5, "trials"), "1.2 k trials/s");
+        assert_eq!(rate_text(12_345.0, "moves"), "12 k moves/s");
+        assert_eq!(rate_text(81.6e6, "moves"), "82 M moves/s");
+        assert_eq!(rate_text(6.48, "trials"), "6.5 trials/s");
+        assert_eq!(rate_text(0.5, "trials"), "0.50 trials/s");
+        assert_eq!(rate_text(0.0, "moves"), "0 moves/s");
+    }
+
+    #[test]
+    fn shard_names() {
+        assert_eq!(shard_name("shard-2-of-10"), Some((2, 10)));
+        assert_eq!(shard_name("shard-2-of-"), None);
+        assert_eq!(shard_name("shard-x-of-2"), None);
+        assert_eq!(shard_name("records.jsonl"), None);
+    }
 }

@@ -12,7 +12,7 @@ use entrobot_sim::{
     StreamPath, stream, stream_seed,
 };
 
-use entrobot_sim::lanes::{Isa, LaneRun, rollout_lanes_on};
+use entrobot_sim::lanes::{Isa, LANES, LaneRun, rollout_lanes_on};
 
 use crate::config::ExperimentConfig;
 use crate::experiment::{evaluation_path, evaluation_run, learning_trial, world};
@@ -164,13 +164,24 @@ impl BenchReport {
     }
 }
 
+/// Parts each evaluation measurement is split into.
+pub const PARTS: u64 = 5;
+
+/// The fewest moves [`measure`] times: [`PARTS`] parts, each at least one evaluation run of
+/// `config.evaluation.moves` per lane of the lane kernel (a smaller part times a partly
+/// empty kernel, and rounding up to whole runs would time more moves than it counts).
+pub fn min_moves(config: &ExperimentConfig) -> u64 {
+    PARTS
+        .saturating_mul(LANES as u64)
+        .saturating_mul(config.evaluation.moves)
+}
+
 /// Measures the evaluation loop (random and learned policy, `moves` moves each in five
 /// parts) and learning trials of `learning_moves` moves (trials 0, 1, … until `moves` moves
 /// were learned), each after a short warm-up.
 pub fn measure(config: &ExperimentConfig, moves: u64, learning_moves: u64) -> BenchReport {
     let learned = learning_trial(config, 0).history.last().policy.clone();
     let random = Policy::random(SensorState::COUNT);
-    const PARTS: u64 = 5;
     let part = moves.div_ceil(PARTS);
     let isa = Isa::detect();
     // Scalar and lane kernel part by part, alternated, so that both see the same load.

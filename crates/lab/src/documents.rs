@@ -6,8 +6,9 @@ use entrobot_sim::{LearningTrial, Policy, PolicyHistory, SensorState};
 use serde_json::{Map, Value, json};
 
 use crate::analysis::Analysis;
+use crate::comparison::Comparison;
 use crate::config::ExperimentConfig;
-use crate::experiment::PolicyEvaluation;
+use crate::experiment::{PolicyEvaluation, Reproduction};
 use crate::measures::Measure;
 
 /// The policies of a history: `[{"number", "first_move", "moves", "actions": {"<state
@@ -52,13 +53,7 @@ pub fn evaluation_document(
     eval: &PolicyEvaluation,
 ) -> Value {
     let total: u64 = eval.state_counts.iter().sum();
-    let mut mean = Map::new();
-    let mut ci = Map::new();
-    for m in Measure::ALL {
-        let e = eval.estimate(m);
-        mean.insert(m.key().into(), json!(e.mean));
-        ci.insert(m.key().into(), json!(e.half_width()));
-    }
+    let (mean, ci) = means_and_ci(eval);
     let freq: Map<String, Value> = SensorState::all()
         .map(|s| {
             (
@@ -78,10 +73,60 @@ pub fn evaluation_document(
     })
 }
 
+/// Every measure's mean and 95% half-width (`null` without spread) over `eval`'s runs.
+fn means_and_ci(eval: &PolicyEvaluation) -> (Map<String, Value>, Map<String, Value>) {
+    let mut mean = Map::new();
+    let mut ci = Map::new();
+    for m in Measure::ALL {
+        let e = eval.estimate(m);
+        mean.insert(m.key().into(), json!(e.mean));
+        ci.insert(m.key().into(), json!(e.half_width()));
+    }
+    (mean, ci)
+}
+
+/// `reproduce --json`: `{"seed", "trial", "learning_moves", "runs", "moves", "policies":
+/// [{"number", "first_move", "moves", "actions", "mean": {measure: value}, "ci95": {measure:
+/// half-width or null}, "predicted_H_action", "predicted_H_state"}], "findings": [{"id",
+/// "claim", "applies", "holds", "evidence"}], "comparison": {"paper_like", "changes",
+/// "verdict", "first_paper_like_trial", "lines"}, "out"}` — what the text prints, and where
+/// the files went.
+pub fn reproduction_document(rep: &Reproduction, comparison: &Comparison, out: &str) -> Value {
+    let records = policy_records(&rep.learning.history);
+    let policies: Vec<Value> = rep
+        .policies
+        .iter()
+        .zip(records)
+        .map(|(p, mut record)| {
+            let (mean, ci) = means_and_ci(&p.evaluation);
+            record["mean"] = Value::Object(mean);
+            record["ci95"] = Value::Object(ci);
+            record["predicted_H_action"] = json!(p.prediction.h_action);
+            record["predicted_H_state"] = json!(p.prediction.h_state);
+            record
+        })
+        .collect();
+    json!({
+        "seed": rep.config.seed,
+        "trial": rep.trial,
+        "learning_moves": rep.config.learning.moves,
+        "runs": rep.config.evaluation.runs,
+        "moves": rep.config.evaluation.moves,
+        "policies": policies,
+        "findings": rep.findings,
+        "comparison": comparison,
+        "out": out,
+    })
+}
+
 /// `analyze --json` of the file named `file`: `{"file", "rows", "runs", "history",
 /// "columns": {name: {"alphabet", "entropy": {estimator: bits}, "block_entropy": [bits],
 /// "entropy_rate", "active_information", "excess_entropy"}}, "pairs": {"a->b":
 /// {"mutual_information", "conditional_entropy", "transfer_entropy"}}, "skipped": [name]}`.
+/// Each column and pair also has `"undersampled"`: the keys of its values estimated from
+/// too few observations for their joint alphabet, each with `{"joint_states",
+/// "observations"}` (for `block_entropy`, a list like the values' with `null` where a length
+/// is sampled well enough); `{}` when every value is.
 pub fn analysis_document(file: &str, r: &Analysis) -> Value {
     let columns: Map<String, Value> = r
         .columns
@@ -96,6 +141,7 @@ pub fn analysis_document(file: &str, r: &Analysis) -> Value {
                     "entropy_rate": c.entropy_rate,
                     "active_information": c.active_information,
                     "excess_entropy": c.excess_entropy,
+                    "undersampled": c.undersampled,
                 }),
             )
         })

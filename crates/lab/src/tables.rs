@@ -38,12 +38,41 @@ pub fn policy_table(history: &PolicyHistory, visited: &[bool]) -> String {
     t.to_string()
 }
 
-/// `mean ± h` (or the mean alone when there is no interval).
+/// The most decimals [`mean_pm`] prints.
+const MAX_DECIMALS: usize = 6;
+
+/// `mean±h` (or the mean alone when there is no interval) with at least `decimals`
+/// decimals, and more when the half-width needs them to show its first digit (`2.310±0.002`,
+/// not `2.31±0.00`).
 pub fn mean_pm(e: &Estimate, decimals: usize) -> String {
     match e.half_width() {
-        Some(h) => format!("{:.*}±{:.*}", decimals, e.mean, decimals, h),
+        Some(h) => {
+            let mut d = decimals;
+            while d < MAX_DECIMALS && h > 0.0 && h < 0.5 * 10f64.powi(-(d as i32)) {
+                d += 1;
+            }
+            format!("{:.*}±{:.*}", d, e.mean, d, h)
+        }
         None => format!("{:.*}", decimals, e.mean),
     }
+}
+
+/// The decimals of measure `m` in the measures tables of `reproduce` and `evaluate` (more
+/// when a half-width needs them): 2 for entropies, 1 for the total reward.
+pub fn decimals(m: Measure) -> usize {
+    if m == Measure::TotalReward { 1 } else { 2 }
+}
+
+/// `over N frozen run(s) of M moves`, and what the values are: the interval is named only
+/// when there is one (more than one run).
+pub fn runs_caption(runs: u64, moves: u64) -> (String, &'static str) {
+    let what = if runs == 1 {
+        "entropies in bits, total reward in points"
+    } else {
+        "mean ± 95% half-width; entropies in bits, total reward in points"
+    };
+    let plural = if runs == 1 { "" } else { "s" };
+    (format!("{runs} frozen run{plural} of {moves} moves"), what)
 }
 
 /// The measures table: per policy, every entropy and the total reward as `mean ± h` over the
@@ -65,8 +94,7 @@ pub fn measures_table(rep: &Reproduction) -> String {
     for p in &rep.policies {
         let mut row = vec![p.record.number.to_string()];
         for m in order {
-            let d = if m == Measure::TotalReward { 1 } else { 2 };
-            row.push(mean_pm(&p.evaluation.estimate(m), d));
+            row.push(mean_pm(&p.evaluation.estimate(m), decimals(m)));
         }
         row.push(format!("{:.2}", p.prediction.h_action));
         t.add_row(row);
@@ -149,26 +177,25 @@ fn wrap(prefix: &str, text: &str, width: usize, indent: usize) -> String {
     out
 }
 
-/// `entrobot evaluate`'s text: every measure as mean ± 95% half-width, then the fraction of
-/// moves spent in each state seen.
+/// `entrobot evaluate`'s text: every measure as mean ± 95% half-width (the mean alone over
+/// one run), with the precision of `reproduce`'s table, then the fraction of moves spent in
+/// each state seen.
 pub fn evaluation_text(
     config: &ExperimentConfig,
     policy: &Policy,
     eval: &PolicyEvaluation,
 ) -> String {
+    let (runs, what) = runs_caption(config.evaluation.runs, config.evaluation.moves);
     let mut s = format!(
-        "Policy {} over {} frozen runs of {} moves (seed {}): mean ± 95% half-width\n\n",
+        "Policy {} over {runs} (seed {}): {what}\n\n",
         policy.robot_spec(),
-        config.evaluation.runs,
-        config.evaluation.moves,
         config.seed
     );
     for m in Measure::ALL {
-        let d = if m == Measure::TotalReward { 2 } else { 4 };
         s.push_str(&format!(
             "  {:<8} {}\n",
             m.label(),
-            mean_pm(&eval.estimate(m), d)
+            mean_pm(&eval.estimate(m), decimals(m))
         ));
     }
     s.push_str("\nState frequencies:\n");
@@ -185,7 +212,33 @@ pub fn evaluation_text(
 
 #[cfg(test)]
 mod tests {
-    use super::wrap;
+    use super::{mean_pm, runs_caption, wrap};
+    use crate::stats::Estimate;
+
+    #[test]
+    fn half_widths_show_their_first_digit() {
+        let e = Estimate::of([2.3085, 2.3115, 2.3100, 2.3130, 2.3070]);
+        let h = e.half_width().unwrap();
+        assert!(h > 0.001 && h < 0.004, "{h}");
+        assert_eq!(mean_pm(&e, 2), format!("{:.3}±{:.3}", e.mean, h));
+        let wide = Estimate::of([1.0, 2.0, 3.0]);
+        assert_eq!(
+            mean_pm(&wide, 2),
+            format!("2.00±{:.2}", wide.half_width().unwrap())
+        );
+        assert_eq!(mean_pm(&Estimate::of([3.1]), 2), "3.10");
+        assert_eq!(mean_pm(&Estimate::of([1.0, 1.0]), 2), "1.00±0.00");
+    }
+
+    #[test]
+    fn one_run_is_one_run_without_an_interval() {
+        let (runs, what) = runs_caption(1, 200);
+        assert_eq!(runs, "1 frozen run of 200 moves");
+        assert!(!what.contains("half-width"));
+        let (runs, what) = runs_caption(100, 200);
+        assert_eq!(runs, "100 frozen runs of 200 moves");
+        assert!(what.contains("mean ± 95% half-width"));
+    }
 
     #[test]
     fn wraps_at_spaces() {

@@ -528,6 +528,24 @@ fn read_manifest(path: &Path) -> Result<Manifest, ReadError> {
     let text = read_text(path)?;
     let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| json_err(path, e))?;
     let missing = |what: &str| ReadError::new(path, None, format!("no `{what}`"));
+    // A study's or sweep's manifest (`kind`, `job`): its directory has pages of its own.
+    match v.get("kind").and_then(|k| k.as_str()) {
+        Some("study") => {
+            return Err(ReadError::new(
+                path,
+                None,
+                "this is a study directory: its page is study.html (written by entrobot study)",
+            ));
+        }
+        Some("sweep") => {
+            return Err(ReadError::new(
+                path,
+                None,
+                "this is a sweep directory: its results are points.csv, summary.txt and figures/sweep.svg (written by entrobot sweep)",
+            ));
+        }
+        _ => {}
+    }
     let config = v.get("config").ok_or_else(|| missing("config"))?.clone();
     let world: WorldParams = serde_json::from_value(
         config

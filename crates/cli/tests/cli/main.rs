@@ -7,6 +7,7 @@ mod commands;
 mod config;
 mod messages;
 mod reproduce;
+mod rough_edges;
 mod study;
 
 use assert_cmd::Command;

@@ -23,8 +23,8 @@ pub struct RunOptions<'a> {
     pub block: u64,
     /// Set (by a signal handler) to stop after the units already started.
     pub stop: &'a AtomicBool,
-    /// Called once per finished unit, from any thread.
-    pub progress: &'a (dyn Fn() + Sync),
+    /// Called once per finished unit, from any thread, with the moves it simulated.
+    pub progress: &'a (dyn Fn(u64) + Sync),
 }
 
 /// How a run ended.
@@ -151,8 +151,9 @@ pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyEr
                 }
                 let (point, trial) = job.unit(u);
                 let ladder = &ladders[point];
-                let r = TrialRecord::run(&job.points[point].config, u, point, trial, ladder);
-                (opts.progress)();
+                let config = &job.points[point].config;
+                let r = TrialRecord::run(config, u, point, trial, ladder);
+                (opts.progress)(trial_moves(config, &r));
                 Some(r)
             })
             .collect();
@@ -178,6 +179,12 @@ pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyEr
             total,
         }
     })
+}
+
+/// Moves a trial simulated: its learning moves and every move of every evaluation run.
+fn trial_moves(config: &crate::config::ExperimentConfig, r: &TrialRecord) -> u64 {
+    config.learning.moves
+        + r.policies.len() as u64 * config.evaluation.runs * config.evaluation.moves
 }
 
 /// What [`finish`] and [`merge`] wrote.
@@ -477,6 +484,8 @@ fn stage_all(
     let mut point_power_rows: Vec<Vec<String>> = Vec::new();
     let mut summary = String::new();
     let mut simulated_moves = 0u64;
+    // A sweep's `--json`: per point, what `study --json` prints for a study.
+    let per_point = std::cell::RefCell::new(Vec::new());
     let close = |(p, agg): (usize, Aggregator),
                  done: &mut Vec<(usize, Aggregator)>,
                  point_rows: &mut Vec<Vec<String>>,
@@ -505,6 +514,19 @@ fn stage_all(
                 point_power_rows.push(r);
             }
             summary.push_str(&point_summary(job, p, &agg));
+            let mut doc = agg.summary_json(job.points[p].config.seed);
+            doc["point"] = serde_json::json!(p);
+            doc["params"] = job.points[p]
+                .params
+                .iter()
+                .map(|x| {
+                    // The value's TOML text is JSON for numbers, booleans and strings.
+                    let v = serde_json::from_str(&x.value).unwrap_or(serde_json::json!(x.value));
+                    (x.key.clone(), v)
+                })
+                .collect::<serde_json::Map<_, _>>()
+                .into();
+            per_point.borrow_mut().push(doc);
         } else {
             done.push((p, agg));
         }
@@ -533,9 +555,7 @@ fn stage_all(
             }
             let (_, agg) = current.as_mut().expect("set above");
             agg.push(&r);
-            let config = &job.points[r.point].config;
-            simulated_moves += config.learning.moves
-                + r.policies.len() as u64 * config.evaluation.runs * config.evaluation.moves;
+            simulated_moves += trial_moves(&job.points[r.point].config, &r);
             let mut row: Vec<String> = Vec::with_capacity(header_row.len());
             if sweep {
                 row.push(r.point.to_string());
@@ -615,7 +635,11 @@ fn stage_all(
         h.extend(power_header.iter().map(|s| s.to_string()));
         let h: Vec<&str> = h.iter().map(String::as_str).collect();
         stage_rows(st, "point_power.csv", &h, point_power_rows)?;
-        json = serde_json::json!({"points": job.points.len(), "trials_per_point": job.trials});
+        json = serde_json::json!({
+            "points": job.points.len(),
+            "trials_per_point": job.trials,
+            "results": per_point.take(),
+        });
     } else {
         let agg = match done.pop() {
             Some((_, a)) => a,
