@@ -346,8 +346,14 @@ fn run(dir: &Path, args: &[&str]) {
 fn check_file(dir: &Path, row: &Row, file: &str) -> Vec<String> {
     let path = dir.join(file);
     let at = format!("README line {} (`{file}`)", row.line);
-    let Ok(text) = std::fs::read_to_string(&path) else {
+    if !path.is_file() {
         return vec![format!("{at}: not written to {}", path.display())];
+    }
+    // Only the CSV and JSON files are read as text (a PNG is not UTF-8).
+    let text = if file.ends_with(".csv") || file.ends_with(".json") {
+        std::fs::read_to_string(&path).expect("a text file")
+    } else {
+        String::new()
     };
     let mut problems = Vec::new();
     if file.ends_with(".csv") {

@@ -93,7 +93,9 @@ fn a_single_run_is_a_normal_run() {
         .unwrap();
     assert!(out.status.success());
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-    assert!(html.contains("± –"));
+    // One run has no interval: bare values (issue 14 item 5), never `3.125 ± –`.
+    assert!(!html.contains("± –"));
+    assert!(!html.contains("as mean ± 95% half-width"));
 }
 
 #[test]
