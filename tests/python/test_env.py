@@ -1,4 +1,5 @@
 import csv
+import warnings
 
 import gymnasium as gym
 import numpy as np
@@ -14,7 +15,19 @@ def test_check_env():
     # Made through gym.make, the env has a spec, so check_env also re-makes and renders every
     # declared render mode (on a bare RobotEnv() it can only warn that it cannot).
     for mode in (None, "rgb_array", "ansi"):
-        check_env(gym.make("entrobot/Robot-v0", render_mode=mode).unwrapped)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            check_env(gym.make("entrobot/Robot-v0", render_mode=mode).unwrapped)
+        # Gymnasium colours its warnings: show them escaped.
+        assert not caught, [ascii(str(w.message)) for w in caught]
+
+
+def test_a_bare_env_warns_and_the_warning_is_not_hidden():
+    # The cause the check above avoids: check_env on an env without a spec warns that it
+    # cannot re-make it. pytest's configuration turns such a warning into an error, so it
+    # cannot come back as a summary line of raw colour codes.
+    with pytest.raises(UserWarning, match="WARN"):
+        check_env(RobotEnv())
 
 
 def test_spaces_and_make():
