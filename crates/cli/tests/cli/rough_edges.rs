@@ -407,3 +407,26 @@ fn sweep_json_prints_each_points_summary() {
     obj.remove("params");
     assert_eq!(point, study);
 }
+
+#[test]
+fn refused_values_are_echoed_once_and_short() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    std::fs::write(d.join("huge.toml"), "[world]\nturn_noise_max = 1e308\n").unwrap();
+    let e = refused_in(d, &["learn", "--config", "huge.toml"]);
+    assert!(
+        e.starts_with("error: huge.toml: world.turn_noise_max = 1e308: must be at most"),
+        "{e}"
+    );
+    assert_eq!(e.matches("turn_noise_max").count(), 1, "{e}");
+    assert!(e.len() < 200, "{e}");
+    std::fs::write(d.join("tiny.toml"), "[world]\nturn_noise_max = -1e-300\n").unwrap();
+    let e = refused_in(d, &["learn", "--config", "tiny.toml"]);
+    assert!(e.contains("= -1e-300: "), "{e}");
+    assert!(e.len() < 200, "{e}");
+    // Control characters of a name given on the command line are escaped, once.
+    std::fs::write(d.join("a.csv"), "a\nx\ny\nx\ny\nx\n").unwrap();
+    let e = refused_in(d, &["analyze", "a.csv", "--column", "b\u{1b}[2J"]);
+    assert!(!e.chars().any(|c| c.is_control() && c != '\n'), "{e:?}");
+    assert_eq!(e.matches("b\\u{1b}[2J").count(), 1, "{e}");
+}

@@ -84,9 +84,17 @@ pub struct ParamError {
 impl ParamError {
     /// A new error for `key` with `value` and `reason`.
     pub fn new(key: &str, value: impl std::fmt::Display, reason: impl Into<String>) -> Self {
+        let mut value = value.to_string();
+        // A float far from 1 prints every digit (`1e308` as 309 of them): say it in
+        // scientific notation instead.
+        if value.len() > 24
+            && let Ok(x) = value.parse::<f64>()
+        {
+            value = format!("{x:e}");
+        }
         ParamError {
             key: key.to_string(),
-            value: value.to_string(),
+            value,
             reason: reason.into(),
         }
     }
