@@ -18,7 +18,7 @@
 //! | [`policy`] | [`Policy`]: one action or RAND per state, and its text form |
 //! | [`learn`] | the learners, their parameters and exploration, the learning trial and its history |
 //! | [`rollout`] | frozen-policy runs, one move at a time ([`rollout()`]): the scalar kernel |
-//! | [`lanes`] | frozen-policy runs in SIMD lanes ([`lanes::rollout_lanes`]): the evaluation kernel |
+//! | [`lanes`] | frozen-policy runs in SIMD lanes ([`lanes::rollout_lanes`]): the evaluation kernel; robots stepped with given actions ([`lanes::RobotBatch`]) |
 //! | [`seeding`] | the named random streams ([`Stream`], [`stream_seed`]) |
 //!
 //! What this crate is **not**: it computes no entropy and writes no files. The lab crate joins

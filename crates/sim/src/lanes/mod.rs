@@ -9,6 +9,10 @@
 //! bit for bit those of the scalar kernel (a property test compares every move of random
 //! configurations and policies). The scalar kernel stays the oracle and the fallback.
 //!
+//! [`RobotBatch`] steps any number of robots in the same lanes with the actions given from
+//! outside (no policy, no RAND draws; the engine of the Python vector environment), each
+//! robot bit for bit a [`RobotWorld`] stepped with the same actions and resets.
+//!
 //! The lane loops are compiled three times, for AVX-512, for AVX2 and for the baseline
 //! instruction set, and [`Isa::detect`] picks the widest the CPU has at run time.
 //!
@@ -32,6 +36,7 @@
 //! # Ok::<(), entrobot_sim::ParamError>(())
 //! ```
 
+mod batch;
 mod kernel;
 
 use kernel::{Consts, Lanes, RAND};
@@ -42,6 +47,7 @@ use crate::robot::SensorState;
 use crate::seeding::Stream;
 use crate::world::{ForwardStop, RobotWorld};
 
+pub use batch::RobotBatch;
 pub use kernel::LANES;
 
 /// One run for [`rollout_lanes`]: its policy and the seeds of its two streams (as
@@ -217,7 +223,12 @@ pub fn rollout_lanes_on(
 
 /// The four state words of the stream seeded by `seed`, as `rand_xoshiro` seeds it.
 fn words(seed: u64) -> [u64; 4] {
-    let bytes = Stream::seed_from_u64(seed).state();
+    words_of(&Stream::seed_from_u64(seed))
+}
+
+/// The four state words of `stream` where it stands.
+fn words_of(stream: &Stream) -> [u64; 4] {
+    let bytes = stream.state();
     std::array::from_fn(|w| u64::from_le_bytes(bytes[8 * w..8 * w + 8].try_into().unwrap()))
 }
 

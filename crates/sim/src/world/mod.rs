@@ -203,6 +203,11 @@ impl RobotWorld {
         (self.cos, self.sin)
     }
 
+    /// The world's random stream (motion noise), where it stands.
+    pub(crate) fn stream(&self) -> &Stream {
+        &self.rng
+    }
+
     /// The current pose.
     #[inline]
     pub fn pose(&self) -> Pose {

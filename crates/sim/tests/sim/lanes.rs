@@ -56,7 +56,7 @@ fn lanes(isa: Isa, world: &RobotWorld, runs: &[LaneRun], moves: u64) -> Vec<Vec<
     out
 }
 
-fn isas() -> Vec<Isa> {
+pub fn isas() -> Vec<Isa> {
     [Isa::Baseline, Isa::Avx2, Isa::Avx512]
         .into_iter()
         .filter(|i| i.available())
@@ -117,7 +117,7 @@ fn noiseless_world_stays_on_the_axes() {
     check(&params, &[Policy::random(16)], 3, 20, 300);
 }
 
-fn world_params() -> impl Strategy<Value = WorldParams> {
+pub fn world_params() -> impl Strategy<Value = WorldParams> {
     (
         (30.0..200.0f64, 30.0..200.0f64, 2.0..25.0f64, 1.0..150.0f64),
         (

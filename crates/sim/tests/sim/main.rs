@@ -2,6 +2,7 @@
 //! the learner and its policy history, value stability, and the lane kernel against the
 //! scalar one.
 
+mod batch;
 mod geometry;
 mod lanes;
 mod learner;
