@@ -1,7 +1,9 @@
-//! `VecCore`, the engine of `entrobot.RobotVectorEnv`: numpy arrays in and out, every robot
-//! stepped inside Rust.
+//! `VecCore`, the engine of `entrobot.RobotVectorEnv`: numpy arrays in and out, the robots
+//! stepped inside Rust by the lane kernel (`entrobot_sim::lanes::RobotBatch`), bit for bit
+//! what one `RobotWorld` per robot would do.
 
-use entrobot_sim::{Action, Environment, RobotWorld, StreamKind, StreamPath, stream_seed};
+use entrobot_sim::lanes::RobotBatch;
+use entrobot_sim::{Action, RobotWorld, StreamKind, StreamPath, stream_seed};
 use numpy::{PyReadonlyArray1, PyReadwriteArray1};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -13,7 +15,9 @@ use crate::value_error;
 /// `NEXT_STEP`: a robot whose episode ended is reset by the next `step`, its action ignored).
 #[pyclass(module = "entrobot._entrobot")]
 pub(crate) struct VecCore {
-    worlds: Vec<RobotWorld>,
+    batch: RobotBatch,
+    /// The actions of the step being made (`N` for a robot being reset).
+    actions: Vec<Action>,
     t: Vec<u64>,
     needs_reset: Vec<bool>,
     max_moves: u64,
@@ -43,7 +47,8 @@ impl VecCore {
         let config = config_of(config_json, "RobotVectorEnv")?;
         let world = RobotWorld::new(&config.world).map_err(value_error)?;
         Ok(VecCore {
-            worlds: vec![world; num_envs],
+            batch: RobotBatch::new(&world, num_envs),
+            actions: vec![Action::N; num_envs],
             t: vec![0; num_envs],
             needs_reset: vec![false; num_envs],
             max_moves,
@@ -52,7 +57,7 @@ impl VecCore {
 
     #[getter]
     fn num_envs(&self) -> usize {
-        self.worlds.len()
+        self.batch.len()
     }
 
     /// Resets every robot with its master seed; writes the observations and poses.
@@ -64,7 +69,7 @@ impl VecCore {
         mut y: PyReadwriteArray1<'_, f64>,
         mut heading: PyReadwriteArray1<'_, f64>,
     ) -> PyResult<()> {
-        let n = self.worlds.len();
+        let n = self.batch.len();
         let seeds = seeds.as_slice().map_err(value_error)?;
         if seeds.len() != n {
             return Err(PyValueError::new_err(format!(
@@ -77,13 +82,16 @@ impl VecCore {
         let y = slice_mut(&mut y, n, "y")?;
         let heading = slice_mut(&mut heading, n, "heading")?;
         for i in 0..n {
-            let w = &mut self.worlds[i];
-            obs[i] = w.reset(stream_seed(
-                seeds[i],
-                StreamKind::World,
-                StreamPath::Learning { trial: 0 },
-            )) as i64;
-            let p = w.pose();
+            let b = &mut self.batch;
+            obs[i] = b.reset(
+                i,
+                stream_seed(
+                    seeds[i],
+                    StreamKind::World,
+                    StreamPath::Learning { trial: 0 },
+                ),
+            ) as i64;
+            let p = b.pose(i);
             (x[i], y[i], heading[i]) = (p.x, p.y, p.heading);
             self.t[i] = 0;
             self.needs_reset[i] = false;
@@ -106,7 +114,7 @@ impl VecCore {
         mut y: PyReadwriteArray1<'_, f64>,
         mut heading: PyReadwriteArray1<'_, f64>,
     ) -> PyResult<usize> {
-        let n = self.worlds.len();
+        let n = self.batch.len();
         let actions = actions
             .as_slice()
             .map_err(|_| PyValueError::new_err("actions: must be a contiguous array"))?;
@@ -129,33 +137,41 @@ impl VecCore {
         let x = slice_mut(&mut x, n, "x")?;
         let y = slice_mut(&mut y, n, "y")?;
         let heading = slice_mut(&mut heading, n, "heading")?;
-        let mut count = 0;
+        // A robot being reset stands still this step (action N: no draw, no change), so
+        // what the batch reports for it is its fresh start.
         for i in 0..n {
-            let w = &mut self.worlds[i];
-            if self.needs_reset[i] {
-                obs[i] = w.reset(stream_seed(
-                    pending[i],
-                    StreamKind::World,
-                    StreamPath::Learning { trial: 0 },
-                )) as i64;
-                reward[i] = 0.0;
-                truncated[i] = false;
-                self.t[i] = 0;
-                self.needs_reset[i] = false;
-                let p = w.pose();
-                (x[i], y[i], heading[i]) = (p.x, p.y, p.heading);
+            self.actions[i] = if self.needs_reset[i] {
+                self.batch.reset(
+                    i,
+                    stream_seed(
+                        pending[i],
+                        StreamKind::World,
+                        StreamPath::Learning { trial: 0 },
+                    ),
+                );
+                Action::N
             } else {
-                let s = w.step_action(Action::ALL[actions[i] as usize]);
-                obs[i] = s.state as i64;
-                reward[i] = s.reward;
-                self.t[i] += 1;
-                let done = self.t[i] >= self.max_moves;
-                truncated[i] = done;
-                self.needs_reset[i] = done;
-                count += done as usize;
-                (x[i], y[i], heading[i]) = (s.info.x, s.info.y, s.info.heading);
-            }
+                Action::ALL[actions[i] as usize]
+            };
         }
+        let mut count = 0;
+        let (t, needs_reset, max_moves) = (&mut self.t, &mut self.needs_reset, self.max_moves);
+        self.batch.step_with(&self.actions, |i, s| {
+            obs[i] = s.state as i64;
+            reward[i] = s.reward;
+            (x[i], y[i], heading[i]) = (s.info.x, s.info.y, s.info.heading);
+            if needs_reset[i] {
+                t[i] = 0;
+                needs_reset[i] = false;
+                truncated[i] = false;
+            } else {
+                t[i] += 1;
+                let done = t[i] >= max_moves;
+                truncated[i] = done;
+                needs_reset[i] = done;
+                count += done as usize;
+            }
+        });
         Ok(count)
     }
 
