@@ -16,8 +16,6 @@ use crate::value_error;
 #[pyclass(module = "entrobot._entrobot")]
 pub(crate) struct VecCore {
     batch: RobotBatch,
-    /// The actions of the step being made (`N` for a robot being reset).
-    actions: Vec<Action>,
     t: Vec<u64>,
     needs_reset: Vec<bool>,
     max_moves: u64,
@@ -48,7 +46,6 @@ impl VecCore {
         let world = RobotWorld::new(&config.world).map_err(value_error)?;
         Ok(VecCore {
             batch: RobotBatch::new(&world, num_envs),
-            actions: vec![Action::N; num_envs],
             t: vec![0; num_envs],
             needs_reset: vec![false; num_envs],
             max_moves,
@@ -139,39 +136,35 @@ impl VecCore {
         let heading = slice_mut(&mut heading, n, "heading")?;
         // A robot being reset stands still this step (action N: no draw, no change), so
         // what the batch reports for it is its fresh start.
-        for i in 0..n {
-            self.actions[i] = if self.needs_reset[i] {
-                self.batch.reset(
-                    i,
-                    stream_seed(
-                        pending[i],
-                        StreamKind::World,
-                        StreamPath::Learning { trial: 0 },
-                    ),
-                );
-                Action::N
-            } else {
-                Action::ALL[actions[i] as usize]
-            };
+        for i in (0..n).filter(|&i| self.needs_reset[i]) {
+            self.batch.reset(
+                i,
+                stream_seed(
+                    pending[i],
+                    StreamKind::World,
+                    StreamPath::Learning { trial: 0 },
+                ),
+            );
         }
-        let mut count = 0;
-        let (t, needs_reset, max_moves) = (&mut self.t, &mut self.needs_reset, self.max_moves);
-        self.batch.step_with(&self.actions, |i, s| {
-            obs[i] = s.state as i64;
-            reward[i] = s.reward;
-            (x[i], y[i], heading[i]) = (s.info.x, s.info.y, s.info.heading);
-            if needs_reset[i] {
-                t[i] = 0;
-                needs_reset[i] = false;
-                truncated[i] = false;
-            } else {
-                t[i] += 1;
-                let done = t[i] >= max_moves;
-                truncated[i] = done;
-                needs_reset[i] = done;
-                count += done as usize;
-            }
+        let needs_reset = &self.needs_reset;
+        self.batch.step_by(|i| match needs_reset[i] {
+            true => Action::N,
+            // Checked above: in 0..5.
+            false => Action::ALL[actions[i] as usize],
         });
+        self.batch.write_states(obs);
+        self.batch.write_rewards(reward);
+        self.batch.write_poses(x, y, heading);
+        let mut count = 0;
+        let max_moves = self.max_moves;
+        for ((t, r), tr) in self.t.iter_mut().zip(&mut self.needs_reset).zip(truncated) {
+            // A robot reset by this step starts again at move 0, not truncated.
+            *t = if *r { 0 } else { *t + 1 };
+            let done = !*r && *t >= max_moves;
+            *tr = done;
+            *r = done;
+            count += done as usize;
+        }
         Ok(count)
     }
 

@@ -204,11 +204,62 @@ impl RobotBatch {
     /// If `actions.len() != len()`.
     pub fn step(&mut self, actions: &[Action]) {
         assert_eq!(actions.len(), self.n, "one action per robot");
-        for (l, chunk) in self.blocks.iter_mut().zip(actions.chunks(LANES)) {
-            l.action = std::array::from_fn(|j| chunk.get(j).map_or(Action::N, |&a| a) as u64);
+        self.step_by(|i| actions[i]);
+    }
+
+    /// [`RobotBatch::step`] with robot `i` taking `action(i)` (called once per robot, in
+    /// order).
+    pub fn step_by(&mut self, mut action: impl FnMut(usize) -> Action) {
+        let n = self.n;
+        for (b, l) in self.blocks.iter_mut().enumerate() {
+            for (j, a) in l.action.iter_mut().enumerate() {
+                let i = b * LANES + j;
+                *a = if i < n { action(i) } else { Action::N } as u64;
+            }
         }
         let (k, series, both) = (&self.consts, self.series, self.both);
         dispatch(self.isa, k, series, both, &mut self.blocks);
+    }
+
+    /// Every robot's pose into `x`, `y` and `heading` (robot `i` at index `i`).
+    ///
+    /// # Panics
+    ///
+    /// If a slice's length is not `len()`.
+    pub fn write_poses(&self, x: &mut [f64], y: &mut [f64], heading: &mut [f64]) {
+        self.write(x, |l| &l.x);
+        self.write(y, |l| &l.y);
+        self.write(heading, |l| &l.heading);
+    }
+
+    /// Every robot's reward at the last step into `reward`.
+    ///
+    /// # Panics
+    ///
+    /// If `reward.len() != len()`.
+    pub fn write_rewards(&self, reward: &mut [f64]) {
+        self.write(reward, |l| &l.reward);
+    }
+
+    /// Every robot's sensor state (`0..16`) into `state`.
+    ///
+    /// # Panics
+    ///
+    /// If `state.len() != len()`.
+    pub fn write_states<T: From<u8>>(&self, state: &mut [T]) {
+        assert_eq!(state.len(), self.n, "one value per robot");
+        for (out, l) in state.chunks_mut(LANES).zip(&self.blocks) {
+            for (o, &s) in out.iter_mut().zip(&l.state) {
+                *o = T::from(s as u8);
+            }
+        }
+    }
+
+    fn write(&self, out: &mut [f64], of: impl Fn(&Lanes) -> &[f64; LANES]) {
+        assert_eq!(out.len(), self.n, "one value per robot");
+        for (out, l) in out.chunks_mut(LANES).zip(&self.blocks) {
+            out.copy_from_slice(&of(l)[..out.len()]);
+        }
     }
 
     /// [`RobotBatch::step`], then `out(i, step)` for every robot in order: its state, reward

@@ -73,7 +73,18 @@ fn check(isa: Isa, params: &WorldParams, seeds: &[u64], steps: &[Vec<Event>]) {
             assert_eq!(i, got.len());
             got.push(out_bits(s.info, s.state, s.reward));
         });
+        let (mut x, mut y, mut h) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let (mut s, mut r) = (vec![0i64; n], vec![0.0; n]);
+        batch.write_poses(&mut x, &mut y, &mut h);
+        batch.write_states(&mut s);
+        batch.write_rewards(&mut r);
         for i in 0..n {
+            let p = Pose {
+                x: x[i],
+                y: y[i],
+                heading: h[i],
+            };
+            assert_eq!(got[i], out_bits(p, s[i] as usize, r[i]));
             assert_eq!(
                 got[i],
                 out_bits(batch.pose(i), batch.state(i), batch.reward(i))
