@@ -19,7 +19,8 @@ use entrobot_lab::config::{ExperimentConfig, learner_section};
 use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::measures::Measure;
-use entrobot_lab::output::{Invocation, write_reproduction};
+use entrobot_lab::results::reproduce::stage_reproduction;
+use entrobot_lab::results::{Invocation, Transaction};
 use entrobot_lab::tables;
 use entrobot_sim::{LearnerKind, LearnerParams, Policy, SensorState};
 use serde_json::{Map, Value, json};
@@ -428,19 +429,35 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
         command_line: std::env::args().collect(),
         wall_time_s: started.elapsed().as_secs_f64(),
     };
-    write_reproduction(&a.out, &rep, invocation)?;
-    // Figures, report.html and replay.html, read back from the files just written.
-    report_cmd::write_report(&a.out)?;
+    // One transaction: the data files, then the figures, report.html and replay.html read
+    // back from them, renamed into place together.
+    let mut tx = Transaction::whole(&a.out, replaceable_reproduction(&a.out))?;
+    stage_reproduction(&mut tx, &rep, invocation)?;
+    report_cmd::stage_report(&mut tx)?;
+    tx.commit()?;
     writeln!(out, "\nResults written to {}/", a.out.display())?;
     Ok(())
 }
 
-/// Refuses an output path that exists and is not a directory, before any work.
+/// Refuses, before any work, an output path that is not a directory or a directory that
+/// holds something other than an earlier result of `reproduce` (which is replaced whole).
 fn check_out_dir(dir: &Path) -> Result<()> {
-    if dir.exists() && !dir.is_dir() {
-        anyhow::bail!("--out {}: exists and is not a directory", dir.display());
+    use entrobot_lab::results::Contents;
+    match entrobot_lab::results::contents(dir) {
+        Contents::Missing | Contents::Empty | Contents::Reproduction => Ok(()),
+        Contents::NotADirectory => {
+            anyhow::bail!("--out {}: exists and is not a directory", dir.display())
+        }
+        other => anyhow::bail!(
+            "--out {} holds {other}: reproduce writes only into a missing or empty directory or over an earlier result of reproduce; choose another --out",
+            dir.display()
+        ),
     }
-    Ok(())
+}
+
+/// Whether `dir` holds an earlier result of `reproduce` (which a new one replaces whole).
+fn replaceable_reproduction(dir: &Path) -> bool {
+    entrobot_lab::results::reproduce::holds_reproduction(dir)
 }
 
 fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {

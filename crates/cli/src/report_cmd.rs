@@ -1,13 +1,13 @@
 //! `entrobot report` and `entrobot replay`: figures, `report.html` and `replay.html` made
-//! from a results directory by `entrobot-report`, written atomically with the lab's
-//! [`Staged`] files (all or nothing).
+//! from a results directory by `entrobot-report`, written into it as one staged set by the
+//! lab's [`Transaction`] (all or nothing; other files of the directory are left alone).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use entrobot_lab::output::Staged;
+use entrobot_lab::results::Transaction;
 use entrobot_report::{ReplaySource, Results};
 
 #[derive(Args, Debug)]
@@ -40,46 +40,24 @@ fn check_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Stages `files` (paths relative to `dir`) in their directories and renames them all into
-/// place, or none of them.
+/// Stages `files` (paths relative to `dir`) and renames them all into place, or none of them.
 fn write_files(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
-    let mut groups: Vec<(PathBuf, Staged)> = Vec::new();
-    let mut stage = || -> Result<()> {
-        for (rel, bytes) in files {
-            let path = dir.join(rel);
-            let parent = path.parent().unwrap_or(dir).to_path_buf();
-            let name = path
-                .file_name()
-                .with_context(|| format!("{}: no file name", path.display()))?
-                .to_string_lossy()
-                .into_owned();
-            let i = match groups.iter().position(|(d, _)| *d == parent) {
-                Some(i) => i,
-                None => {
-                    groups.push((parent.clone(), Staged::new(&parent)?));
-                    groups.len() - 1
-                }
-            };
-            groups[i].1.bytes(&name, bytes)?;
-        }
-        Ok(())
-    };
-    let staged = stage();
-    match staged {
-        Ok(()) => {
-            for (_, s) in groups {
-                s.commit()?;
-            }
-            Ok(())
-        }
-        Err(e) => {
-            // Innermost directories (created last) first, so an emptied one is removed.
-            for (_, s) in groups.into_iter().rev() {
-                s.abandon();
-            }
-            Err(e)
-        }
+    let mut tx = Transaction::into_dir(dir)?;
+    for (rel, bytes) in files {
+        tx.bytes(rel, bytes)?;
     }
+    tx.commit()?;
+    Ok(())
+}
+
+/// Stages the report of the results staged in `tx` (read back from its staging directory)
+/// into the same transaction.
+pub fn stage_report(tx: &mut Transaction) -> Result<usize> {
+    let rendered = entrobot_report::render(tx.path())?;
+    for (rel, bytes) in &rendered.files {
+        tx.bytes(rel, bytes)?;
+    }
+    Ok(rendered.files.len())
 }
 
 /// Writes `figures/*.svg`, `report.html` and `replay.html` (the learning trial) into the

@@ -9,7 +9,7 @@ use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use entrobot_lab::output::Invocation;
+use entrobot_lab::results::Invocation;
 use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -264,8 +264,7 @@ fn execute(
         );
         std::process::exit(INTERRUPTED);
     }
-    let finished = study::finish(&dir, invocation(started))?;
-    figures(&finished, &dir)?;
+    let finished = with_figures(study::finish(&dir, invocation(started))?)?;
     print_finished(&finished, &dir, common.json, out)?;
     let seconds = started.elapsed().as_secs_f64();
     eprintln!(
@@ -278,23 +277,17 @@ fn execute(
     Ok(())
 }
 
-/// The report's figures for a results directory.
-fn figures(finished: &Finished, dir: &Path) -> Result<()> {
-    let files = match finished.job.kind {
-        JobKind::Study => entrobot_report::study::render_study(dir)?,
-        JobKind::Sweep => entrobot_report::study::render_sweep(dir)?,
+/// Adds the report's figures and page, drawn from the staged files, to the staged set and
+/// renames the whole set into place.
+fn with_figures(mut pending: study::Pending) -> Result<Finished> {
+    let files = match pending.finished.job.kind {
+        JobKind::Study => entrobot_report::study::render_study(pending.path())?,
+        JobKind::Sweep => entrobot_report::study::render_sweep(pending.path())?,
     };
-    if files.is_empty() {
-        return Ok(());
-    }
-    std::fs::create_dir_all(dir.join("figures"))
-        .with_context(|| format!("cannot create {}", dir.join("figures").display()))?;
-    let mut st = entrobot_lab::output::Staged::new(dir)?;
     for (path, bytes) in &files {
-        st.bytes(&path.to_string_lossy(), bytes)?;
+        pending.add(path, bytes)?;
     }
-    st.commit()?;
-    Ok(())
+    Ok(pending.commit()?)
 }
 
 fn print_finished(f: &Finished, dir: &Path, json: bool, out: &mut dyn Write) -> Result<()> {
@@ -440,7 +433,6 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
 }
 
 pub fn cmd_merge(a: MergeArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
-    let finished = study::merge(&a.dirs, &a.out, invocation(started))?;
-    figures(&finished, &a.out)?;
+    let finished = with_figures(study::merge(&a.dirs, &a.out, invocation(started))?)?;
     print_finished(&finished, &a.out, a.json, out)
 }

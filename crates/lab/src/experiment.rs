@@ -254,7 +254,7 @@ impl EvaluatedPolicy {
 }
 
 /// Wall-clock seconds spent in each stage.
-#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Timings {
     /// The learning trial.
     pub learning_s: f64,

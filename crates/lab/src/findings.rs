@@ -2,10 +2,15 @@
 //! their numbers. This is the only implementation: `reproduce`, the report and studies all
 //! call [`decide`].
 
-use serde::Serialize;
+use std::borrow::Cow;
+
+use serde::{Deserialize, Serialize};
 
 use crate::measures::Measure;
 use crate::stats::Estimate;
+
+/// The findings' identifiers, in the order [`decide`] returns them.
+pub const FINDING_IDS: [&str; 7] = ["C1", "C2s", "C2a", "C3", "C4", "C5", "C6"];
 
 /// Policies adopted before this move count as "early" in C5 (the paper's first four
 /// policies covered moves 0–12).
@@ -35,13 +40,14 @@ impl PolicyPoint {
     }
 }
 
-/// One finding decided for one trial.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// One finding decided for one trial (as `findings.json` holds it: `Cow`, so that it is
+/// also the type read back).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Finding {
     /// `C1`, `C2s`, `C2a`, `C3`, `C4`, `C5` or `C6`.
-    pub id: &'static str,
+    pub id: Cow<'static, str>,
     /// What the finding claims.
-    pub claim: &'static str,
+    pub claim: Cow<'static, str>,
     /// Whether the finding applies to this trial (only C6 can fail to apply).
     pub applies: bool,
     /// Whether it holds; `None` when it does not apply.
@@ -77,8 +83,8 @@ fn show(p: &PolicyPoint, m: Measure) -> String {
 
 fn finding(id: &'static str, claim: &'static str, holds: bool, evidence: String) -> Finding {
     Finding {
-        id,
-        claim,
+        id: id.into(),
+        claim: claim.into(),
         applies: true,
         holds: Some(holds),
         evidence,
@@ -243,8 +249,8 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
         .find(|w| w[0].fr_action == Some(A) && w[1].fr_action == Some(L));
     out.push(match change {
         None => Finding {
-            id: "C6",
-            claim: C6,
+            id: "C6".into(),
+            claim: C6.into(),
             applies: false,
             holds: None,
             evidence: "no change of FR from A to L in this trial".into(),

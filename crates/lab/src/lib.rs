@@ -23,7 +23,7 @@ pub mod documents;
 pub mod experiment;
 pub mod findings;
 pub mod measures;
-pub mod output;
+pub mod results;
 pub mod stats;
 pub mod study;
 pub mod tables;

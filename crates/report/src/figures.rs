@@ -6,7 +6,7 @@
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::data::{Estimate, Move, Results};
+use crate::data::{MeasureSummary, Move, Results};
 use entrobot_sim::SensorState;
 
 /// One drawn figure: its file name under `figures/`, a caption, and what it plots.
@@ -132,7 +132,7 @@ fn measure_lines(
     color: RGBColor,
     marker: Marker,
 ) -> Vec<Line> {
-    let est: Vec<(f64, Estimate)> = r
+    let est: Vec<(f64, MeasureSummary)> = r
         .summary
         .iter()
         .map(|s| (s.policy as f64, s.get(key)))
@@ -154,7 +154,7 @@ fn measure_lines(
                 .collect(),
         });
     }
-    let runs = r.manifest.runs;
+    let runs = r.manifest.config.evaluation.runs;
     lines.push(Line {
         name: if runs == 1 {
             format!("{label} (one run)")
@@ -369,7 +369,7 @@ fn entropy_figure(r: &Results) -> Res<Figure> {
             "Plug-in entropy of the state H(S) and of the action H(A), in bits, for each policy of \
              the learning trial frozen and run {} moves from the start pose: {} (the paper's \
              Figure 4a).",
-            r.manifest.evaluation_moves,
+            r.manifest.config.evaluation.moves,
             runs_phrase(r)
         ),
         svg,
@@ -378,13 +378,13 @@ fn entropy_figure(r: &Results) -> Res<Figure> {
 }
 
 fn runs_phrase(r: &Results) -> String {
-    if r.manifest.runs == 1 {
+    if r.manifest.config.evaluation.runs == 1 {
         "a single run per policy (the paper's protocol), so there is no interval".into()
     } else {
         format!(
             "lines are the mean over {} runs with its 95% confidence band, hollow markers the \
              first run alone (the paper's single-run value)",
-            r.manifest.runs
+            r.manifest.config.evaluation.runs
         )
     }
 }
@@ -426,7 +426,7 @@ fn total_reward_figure(r: &Results) -> Res<Figure> {
         caption: format!(
             "Total reward in points of a frozen run of {} moves, per policy: {} (the paper's \
              Figure 5).",
-            r.manifest.evaluation_moves,
+            r.manifest.config.evaluation.moves,
             runs_phrase(r)
         ),
         svg,
@@ -437,10 +437,13 @@ fn total_reward_figure(r: &Results) -> Res<Figure> {
 fn predicted_figure(r: &Results) -> Res<Figure> {
     let mut lines = Vec::new();
     let mean_name = |l: &str| {
-        if r.manifest.runs == 1 {
+        if r.manifest.config.evaluation.runs == 1 {
             format!("observed {l} (one run)")
         } else {
-            format!("observed {l} (mean of {} runs)", r.manifest.runs)
+            format!(
+                "observed {l} (mean of {} runs)",
+                r.manifest.config.evaluation.runs
+            )
         }
     };
     for (key, label, color, m, pred) in [
@@ -519,7 +522,7 @@ fn robot_shape(m: &Move, half: f64, inset: f64) -> RobotShape {
 }
 
 fn arena_figure(r: &Results) -> Res<Figure> {
-    let w = &r.manifest.world;
+    let w = &r.manifest.config.world;
     let (aw, ah) = (w.arena_width, w.arena_height);
     let half = w.robot_width / 2.0;
     let pad = 8.0f64; // cm of dark border drawn around the white area
@@ -678,7 +681,7 @@ fn arena_figure(r: &Results) -> Res<Figure> {
              start pose): the path of the robot's centre, the start pose and the pose before the \
              last move drawn as the {} cm square body with a line towards its front and its four \
              corner sensors, filled where the sensor reads dark.",
-            r.manifest.evaluation_moves, w.robot_width
+            r.manifest.config.evaluation.moves, w.robot_width
         ),
         svg,
         series,

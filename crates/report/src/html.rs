@@ -4,9 +4,10 @@
 
 use std::fmt::Write;
 
+use entrobot_lab::Measure;
 use entrobot_sim::SensorState;
 
-use crate::data::{Estimate, MEASURE_KEYS, Results};
+use crate::data::{MeasureSummary, Results};
 use crate::figures::Figure;
 
 /// Escapes text for HTML content and attribute values.
@@ -69,7 +70,7 @@ figcaption{font-size:.92em;color:#333;margin-top:.4em}
 .note{color:#555;font-size:.9em}code{background:#f4f4f4;padding:0 .2em}
 "#;
 
-fn fmt_est(e: &Estimate, d: usize, first: bool) -> String {
+fn fmt_est(e: &MeasureSummary, d: usize, first: bool) -> String {
     let ci = e.ci95.map_or("–".to_string(), |h| format!("{h:.d$}"));
     let mut s = format!("{:.d$} ± {ci}", e.mean);
     if first {
@@ -170,14 +171,18 @@ fn measures_table(r: &Results) -> String {
         ("H_R2", "H(R2)", 3),
         ("total_reward", "total reward", 1),
     ];
-    debug_assert!(labels.iter().all(|(k, _, _)| MEASURE_KEYS.contains(k)));
+    debug_assert!(
+        labels
+            .iter()
+            .all(|(k, _, _)| Measure::ALL.iter().any(|m| m.key() == *k))
+    );
     let mut s = String::from("<div class=\"wide\">");
     s.push_str("<table id=\"measures\"><thead><tr><th>policy</th><th>first move</th><th>T</th><th>runs</th>");
     for (_, l, _) in labels {
         let _ = write!(s, "<th>{l}</th>");
     }
     s.push_str("<th>predicted H(A)</th><th>predicted H(S)</th><th class=\"l\">policy</th></tr></thead><tbody>");
-    let many = r.manifest.runs > 1;
+    let many = r.manifest.config.evaluation.runs > 1;
     for row in &r.summary {
         let _ = write!(
             s,
@@ -250,18 +255,26 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
          this page is read from the results directory's files; nothing is recomputed.</p>\n",
         seed = m.seed,
         ver = esc(&m.version),
-        lm = m.learning_moves,
+        lm = m.config.learning.moves,
         np = r.policies.len(),
-        runs = m.runs,
-        plural = if m.runs == 1 { "" } else { "s" },
-        em = m.evaluation_moves,
+        runs = m.config.evaluation.runs,
+        plural = if m.config.evaluation.runs == 1 {
+            ""
+        } else {
+            "s"
+        },
+        em = m.config.evaluation.moves,
     );
     h.push_str("<nav><a href=\"#config\">configuration</a> · <a href=\"#policies\">Table 1</a> · <a href=\"#measures-h\">measures</a> · <a href=\"#figures\">figures</a> · <a href=\"#findings-h\">findings</a> · <a href=\"replay.html\">replay of the learning trial</a></nav>\n");
 
     // Configuration.
     h.push_str("<h2 id=\"config\">Configuration</h2>");
     let mut kv = Vec::new();
-    flatten("", &m.config, &mut kv);
+    flatten(
+        "",
+        &serde_json::to_value(&m.config).unwrap_or_default(),
+        &mut kv,
+    );
     h.push_str(
         "<table id=\"configuration\"><thead><tr><th>key</th><th>value</th></tr></thead><tbody>",
     );
@@ -274,11 +287,11 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
         );
     }
     h.push_str("</tbody></table>");
-    if !m.command_line.is_empty() {
+    if !m.invocation.command_line.is_empty() {
         let _ = write!(
             h,
             "<p class=\"note\">Written by <code>{}</code>.</p>",
-            esc(&m.command_line.join(" "))
+            esc(&m.invocation.command_line.join(" "))
         );
     }
 
@@ -309,15 +322,19 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
          policy frozen and run {} time{} for {} moves from the start pose; entropies in bits, \
          total reward in points, as mean ± 95% half-width{}{}. Predicted entropies assume the \
          states met in the learning trial are met uniformly.</p>{}",
-        m.runs,
-        if m.runs == 1 { "" } else { "s" },
-        m.evaluation_moves,
-        if m.runs == 1 {
+        m.config.evaluation.runs,
+        if m.config.evaluation.runs == 1 {
+            ""
+        } else {
+            "s"
+        },
+        m.config.evaluation.moves,
+        if m.config.evaluation.runs == 1 {
             " (– : a single run has no interval)"
         } else {
             ""
         },
-        if m.runs > 1 {
+        if m.config.evaluation.runs > 1 {
             ", with the first run's value (the paper's protocol) below"
         } else {
             ""

@@ -13,7 +13,7 @@ use entrobot_sim::SensorState;
 use serde_json::json;
 
 use crate::ReportError;
-use crate::data::{ACTION_LETTERS, Move, Results};
+use crate::data::{Move, Results};
 use crate::html::esc;
 
 /// Which recorded trajectory to replay.
@@ -140,11 +140,11 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
         "kind": kind,
         "n": moves.len(),
         "first_t": moves.first().map_or(0, |m| m.t),
-        "arena": [m.world.arena_width, m.world.arena_height],
-        "robot": m.world.robot_width,
-        "inset": m.world.sensor_inset,
+        "arena": [m.config.world.arena_width, m.config.world.arena_height],
+        "robot": m.config.world.robot_width,
+        "inset": m.config.world.sensor_inset,
         "states": SensorState::all().map(|s| s.name()).collect::<Vec<_>>(),
-        "actions": ACTION_LETTERS,
+        "actions": entrobot_sim::Action::ALL.map(|a| a.letter()),
         "table_states": table_states,
         "policies": r.policies.iter().map(|p| json!({
             "number": p.number, "first_move": p.first_move, "T": p.moves, "actions": p.actions,

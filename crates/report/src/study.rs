@@ -8,47 +8,35 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use entrobot_lab::results::study::{self as files, FindingRow, StatRow};
+use entrobot_lab::results::table::{Table, read_json, read_text};
+use entrobot_lab::results::{MANIFEST, ReadError};
 use plotters::prelude::*;
 
 use crate::html::esc;
 
 /// A failure to read a study or sweep directory or to draw its figures.
 #[derive(Debug, Clone, thiserror::Error)]
-#[error("{0}")]
-pub struct StudyReportError(pub String);
+pub enum StudyReportError {
+    /// A file of the directory is missing or malformed.
+    #[error(transparent)]
+    Read(#[from] ReadError),
+    /// A figure could not be drawn.
+    #[error("cannot draw {title}: {message}")]
+    Draw {
+        /// The figure's title.
+        title: String,
+        /// What went wrong.
+        message: String,
+    },
+}
 
 type Res<T> = Result<T, StudyReportError>;
 
-fn err(m: impl Into<String>) -> StudyReportError {
-    StudyReportError(m.into())
-}
-
-/// Rows of a CSV file as maps from column to cell.
-fn read_csv(path: &Path) -> Res<Vec<BTreeMap<String, String>>> {
-    let mut r = csv::Reader::from_path(path)
-        .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
-    let header: Vec<String> = r
-        .headers()
-        .map_err(|e| err(format!("{}: {e}", path.display())))?
-        .iter()
-        .map(String::from)
-        .collect();
-    let mut rows = Vec::new();
-    for rec in r.records() {
-        let rec = rec.map_err(|e| err(format!("{}: {e}", path.display())))?;
-        rows.push(
-            header
-                .iter()
-                .cloned()
-                .zip(rec.iter().map(String::from))
-                .collect(),
-        );
-    }
-    Ok(rows)
-}
-
-fn num(row: &BTreeMap<String, String>, key: &str) -> Option<f64> {
-    row.get(key).and_then(|v| v.parse().ok())
+/// A finite number in the column `key` of a `points.csv` row.
+fn num(t: &Table, rec: &csv::StringRecord, key: &str) -> Option<f64> {
+    let c = t.col(key).ok()?;
+    t.text(rec, c).parse().ok().filter(|v: &f64| v.is_finite())
 }
 
 const INK: RGBColor = RGBColor(0x22, 0x22, 0x22);
@@ -68,7 +56,10 @@ struct Series {
 
 /// A chart of series with bands (`bands`) or error bars, with a legend.
 fn chart(title: &str, x_desc: &str, y_desc: &str, series: &[Series], bands: bool) -> Res<String> {
-    let e = |x: DrawingAreaErrorKind<_>| err(format!("cannot draw {title}: {x:?}"));
+    let e = |x: DrawingAreaErrorKind<_>| StudyReportError::Draw {
+        title: title.to_string(),
+        message: format!("{x:?}"),
+    };
     let (w, h, legend_w) = (820u32, 440u32, 230u32);
     let mut svg = String::new();
     {
@@ -174,19 +165,13 @@ pub struct StudyFigure {
 }
 
 /// The learning-time series of `measure` from `by_time.csv` rows (checkpoints only).
-fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> Series {
+fn time_series(rows: &[StatRow], measure: &str, name: &str) -> Series {
     let points = rows
         .iter()
-        .filter(|r| r.get("measure").map(String::as_str) == Some(measure))
+        .filter(|r| r.measure == measure)
         .filter_map(|r| {
-            let t = num(r, "t")?;
-            let m = num(r, "mean")?;
-            Some((
-                t,
-                m,
-                num(r, "ci_low").unwrap_or(m),
-                num(r, "ci_high").unwrap_or(m),
-            ))
+            let (t, m) = (r.at()?, r.mean);
+            Some((t, m, r.ci_low.unwrap_or(m), r.ci_high.unwrap_or(m)))
         })
         .collect();
     Series {
@@ -198,11 +183,8 @@ fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> 
 /// The study figures of the study directory `dir`: entropy and total reward against
 /// learning time, with 95% bands over trials.
 pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
-    let rows = read_csv(&dir.join("by_time.csv"))?;
-    let trials = rows
-        .iter()
-        .find_map(|r| r.get("trials").cloned())
-        .unwrap_or_default();
+    let rows = files::read_stats(&dir.join(files::BY_TIME), "t")?;
+    let trials = rows.first().map_or(String::new(), |r| r.trials.to_string());
     let entropy = [
         ("H_state", "H(S) state"),
         ("H_action", "H(A) action"),
@@ -242,16 +224,16 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
 }
 
 fn findings_table(dir: &Path) -> Res<String> {
-    let all = read_csv(&dir.join("findings.csv"))?;
-    let paper = read_csv(&dir.join("findings_paper_like.csv"))?;
-    let cell = |r: Option<&BTreeMap<String, String>>| match r {
-        Some(r) if !r["fraction"].is_empty() => format!(
+    let all = files::read_findings(&dir.join(files::FINDINGS))?;
+    let paper = files::read_findings(&dir.join(files::FINDINGS_PAPER_LIKE))?;
+    let cell = |r: Option<&FindingRow>| match r {
+        Some(r) if r.fraction.is_some() => format!(
             "{:.3} [{:.3}, {:.3}]<span class=\"sub\">{} of {} trials</span>",
-            num(r, "fraction").unwrap_or(0.0),
-            num(r, "ci_low").unwrap_or(0.0),
-            num(r, "ci_high").unwrap_or(0.0),
-            esc(&r["holds"]),
-            esc(&r["trials"])
+            r.fraction.unwrap_or(0.0),
+            r.ci_low.unwrap_or(0.0),
+            r.ci_high.unwrap_or(0.0),
+            r.holds,
+            r.trials
         ),
         _ => "n/a (no trial)".to_string(),
     };
@@ -259,8 +241,8 @@ fn findings_table(dir: &Path) -> Res<String> {
         "<table><thead><tr><th>finding</th><th>all trials: fraction [95% Wilson]</th><th>paper-like trials</th></tr></thead><tbody>",
     );
     for r in &all {
-        let id = &r["finding"];
-        let p = paper.iter().find(|p| &p["finding"] == id);
+        let id = &r.finding;
+        let p = paper.iter().find(|p| &p.finding == id);
         let _ = write!(
             s,
             "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
@@ -282,12 +264,7 @@ fn inline(svg: &str) -> &str {
 /// relative to `dir` with their bytes.
 pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
     let figures = study_figures(dir)?;
-    let summary = std::fs::read_to_string(dir.join("summary.txt")).map_err(|e| {
-        err(format!(
-            "cannot read {}: {e}",
-            dir.join("summary.txt").display()
-        ))
-    })?;
+    let summary = read_text(&dir.join(files::SUMMARY_TXT))?;
     let mut h = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>entrobot study</title><style>\
          body{font-family:system-ui,sans-serif;max-width:1100px;margin:0 auto;padding:1em 1.5em;color:#222}\
@@ -326,15 +303,7 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
 /// chose against the swept key, with 95% intervals, one line per combination of the other
 /// swept keys.
 pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
-    let manifest: serde_json::Value = serde_json::from_str(
-        &std::fs::read_to_string(dir.join("manifest.json")).map_err(|e| {
-            err(format!(
-                "cannot read {}: {e}",
-                dir.join("manifest.json").display()
-            ))
-        })?,
-    )
-    .map_err(|e| err(format!("{}: {e}", dir.join("manifest.json").display())))?;
+    let manifest: serde_json::Value = read_json(&dir.join(MANIFEST))?;
     let fig = &manifest["job"]["figure"];
     let (Some(x), Some(measure)) = (fig["x"].as_str(), fig["measure"].as_str()) else {
         return Ok(Vec::new());
@@ -347,7 +316,7 @@ pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
                 .collect()
         })
         .unwrap_or_default();
-    let rows = read_csv(&dir.join("points.csv"))?;
+    let table = files::read_points(&dir.join(files::POINTS), &keys)?;
     let is_finding = measure.starts_with('C');
     let (mean, lo, hi) = if is_finding {
         (
@@ -366,20 +335,20 @@ pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
         (m.clone(), m.clone(), m)
     };
     let mut groups: BTreeMap<String, Vec<(f64, f64, f64, f64)>> = BTreeMap::new();
-    for r in &rows {
+    for (_, r) in table.rows() {
         let label: Vec<String> = keys
             .iter()
             .filter(|k| k.as_str() != x)
-            .map(|k| format!("{k} = {}", r[k]))
+            .map(|k| format!("{k} = {}", table.col(k).map_or("", |c| table.text(r, c))))
             .collect();
-        let (Some(xv), Some(m)) = (num(r, x), num(r, &mean)) else {
+        let (Some(xv), Some(m)) = (num(&table, r, x), num(&table, r, &mean)) else {
             continue;
         };
         groups.entry(label.join(", ")).or_default().push((
             xv,
             m,
-            num(r, &lo).unwrap_or(m),
-            num(r, &hi).unwrap_or(m),
+            num(&table, r, &lo).unwrap_or(m),
+            num(&table, r, &hi).unwrap_or(m),
         ));
     }
     let series: Vec<Series> = groups

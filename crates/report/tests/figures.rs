@@ -7,7 +7,8 @@ use std::path::{Path, PathBuf};
 
 use entrobot_lab::config::ExperimentConfig;
 use entrobot_lab::experiment::reproduce;
-use entrobot_lab::output::{Invocation, write_reproduction};
+use entrobot_lab::results::Invocation;
+use entrobot_lab::results::reproduce::write_reproduction;
 use entrobot_report::{Figure, Results, SeriesKind, render};
 
 fn results_dir(runs: u64) -> tempfile::TempDir {

@@ -11,8 +11,7 @@ use super::record::{TrialRecord, checkpoints, policy_at};
 use crate::measures::Measure;
 use crate::stats::{Estimate, Z95};
 
-/// The findings in record order.
-pub const FINDING_IDS: [&str; 7] = ["C1", "C2s", "C2a", "C3", "C4", "C5", "C6"];
+pub use crate::findings::FINDING_IDS;
 
 /// How many first paper-like trial indices are kept.
 const FIRST_PAPER_LIKE: usize = 10;

@@ -27,7 +27,8 @@ pub use record::{
     policy_at,
 };
 pub use run::{
-    Finished, Outcome, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume, run_units,
+    Finished, Outcome, Pending, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume,
+    run_units,
 };
 
 use serde::{Deserialize, Serialize};
@@ -46,8 +47,8 @@ impl StudyError {
     }
 }
 
-impl From<crate::output::OutputError> for StudyError {
-    fn from(e: crate::output::OutputError) -> Self {
+impl From<crate::results::WriteError> for StudyError {
+    fn from(e: crate::results::WriteError) -> Self {
         StudyError(e.to_string())
     }
 }

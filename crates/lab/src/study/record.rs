@@ -15,7 +15,7 @@ use crate::experiment::reproduce_with;
 use crate::measures::Measure;
 
 /// The records file of a study, sweep or shard directory.
-pub const RECORDS_FILE: &str = "records.jsonl";
+pub const RECORDS_FILE: &str = crate::results::study::RECORDS;
 
 /// The format tag of the header line.
 pub const FORMAT: &str = "entrobot-records/1";

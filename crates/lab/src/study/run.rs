@@ -13,7 +13,8 @@ use super::aggregate::{Aggregator, FINDING_IDS};
 use super::record::{FORMAT, Header, RECORDS_FILE, RecordsReader, TrialRecord, encode_line};
 use super::{Job, JobKind, Shard, StudyError};
 use crate::measures::Measure;
-use crate::output::{Invocation, Staged};
+use crate::results::study as files;
+use crate::results::{Invocation, MANIFEST, TOOL, Transaction};
 
 /// How a run proceeds.
 pub struct RunOptions<'a> {
@@ -188,6 +189,33 @@ pub struct Finished {
     pub simulated_moves: u64,
 }
 
+/// The files of a finished run or merge, staged and not yet in place: the caller may add
+/// its own (the report's figures, read from [`Pending::path`]) before [`Pending::commit`]
+/// renames the whole set into place. Dropped uncommitted, nothing is written.
+pub struct Pending {
+    /// What was staged.
+    pub finished: Finished,
+    tx: Transaction,
+}
+
+impl Pending {
+    /// The staging directory, where the staged files can be read back.
+    pub fn path(&self) -> &Path {
+        self.tx.path()
+    }
+
+    /// Stages one more file (a path relative to the directory).
+    pub fn add(&mut self, rel: &Path, bytes: &[u8]) -> Result<(), StudyError> {
+        Ok(self.tx.bytes(rel, bytes)?)
+    }
+
+    /// Renames every staged file into place.
+    pub fn commit(self) -> Result<Finished, StudyError> {
+        self.tx.commit()?;
+        Ok(self.finished)
+    }
+}
+
 #[derive(Serialize)]
 struct StudyManifest<'a> {
     tool: &'static str,
@@ -204,8 +232,9 @@ struct StudyManifest<'a> {
     invocation: Invocation,
 }
 
-/// Writes every result file of the complete run in `dir` (see [`merge`] for the files).
-pub fn finish(dir: &Path, invocation: Invocation) -> Result<Finished, StudyError> {
+/// Stages every derived file of the complete run in `dir` (see [`merge`] for the files),
+/// to be renamed into `dir` beside its records as one set.
+pub fn finish(dir: &Path, invocation: Invocation) -> Result<Pending, StudyError> {
     write_results(&[dir.to_path_buf()], dir, invocation, false)
 }
 
@@ -214,12 +243,13 @@ pub fn finish(dir: &Path, invocation: Invocation) -> Result<Finished, StudyError
 /// writes: `records.jsonl` and, for a study, `trials.csv`, `by_time.csv`, `by_stage.csv`,
 /// `findings.csv`, `findings_paper_like.csv`, `distributions.csv`, `final_policies.csv`,
 /// `summary.json`, `summary.txt`; for a sweep `sweep_trials.csv`, `points.csv`,
-/// `point_findings.csv`, `summary.txt`; and `manifest.json`.
+/// `point_findings.csv`, `summary.txt`; and `manifest.json`. The files are staged as the
+/// new directory `out`, in place once [`Pending::commit`]ted.
 pub fn merge(
     inputs: &[PathBuf],
     out: &Path,
     invocation: Invocation,
-) -> Result<Finished, StudyError> {
+) -> Result<Pending, StudyError> {
     if inputs.is_empty() {
         return Err(StudyError::new("merge: no shard directory given"));
     }
@@ -309,16 +339,6 @@ fn finding_cell(f: Option<bool>) -> &'static str {
     }
 }
 
-fn trial_header() -> Vec<String> {
-    let mut h: Vec<String> = ["trial", "n_policies", "settle_move", "final_policy"]
-        .map(String::from)
-        .into();
-    h.extend(FINDING_IDS.iter().map(|s| s.to_string()));
-    h.push("paper_like".into());
-    h.extend(Measure::ALL.iter().map(|m| format!("final_{}", m.key())));
-    h
-}
-
 fn trial_row(r: &TrialRecord) -> Vec<String> {
     let mut row = vec![
         r.trial.to_string(),
@@ -337,9 +357,9 @@ fn csv_err(path: &Path, e: csv::Error) -> StudyError {
 }
 
 fn stage_rows(
-    st: &mut Staged,
+    st: &mut Transaction,
     name: &str,
-    header: &[&str],
+    header: &[String],
     rows: Vec<Vec<String>>,
 ) -> Result<(), StudyError> {
     st.csv(name, |w| {
@@ -360,7 +380,7 @@ fn write_results(
     out: &Path,
     invocation: Invocation,
     merging: bool,
-) -> Result<Finished, StudyError> {
+) -> Result<Pending, StudyError> {
     let readers = if merging {
         plan_inputs(inputs)?
     } else {
@@ -373,28 +393,19 @@ fn write_results(
     } else {
         header.shard
     };
-    if out.exists() && !out.is_dir() {
-        return Err(StudyError::new(format!(
-            "--out {}: exists and is not a directory",
-            out.display()
-        )));
-    }
-    let mut st = Staged::new(out)?;
-    match stage_all(&mut st, readers, &job, shard, out, invocation, merging) {
-        Ok(f) => {
-            st.commit()?;
-            Ok(f)
-        }
-        Err(e) => {
-            st.abandon();
-            Err(e)
-        }
-    }
+    let mut tx = if merging {
+        Transaction::whole(out, false)?
+    } else {
+        Transaction::into_dir(out)?
+    };
+    // On an error the transaction is dropped, and its staging directory with it.
+    let finished = stage_all(&mut tx, readers, &job, shard, out, invocation, merging)?;
+    Ok(Pending { finished, tx })
 }
 
 #[allow(clippy::too_many_arguments)]
 fn stage_all(
-    st: &mut Staged,
+    st: &mut Transaction,
     readers: Vec<(PathBuf, RecordsReader)>,
     job: &Job,
     shard: Shard,
@@ -405,18 +416,17 @@ fn stage_all(
     let sweep = job.kind == JobKind::Sweep;
     let keys = job.param_keys();
     let trials_name = if sweep {
-        "sweep_trials.csv"
+        files::SWEEP_TRIALS
     } else {
-        "trials.csv"
+        files::TRIALS
     };
     let trials_path = out.join(trials_name);
     let mut trials_csv = csv::Writer::from_writer(BufWriter::new(st.stream(trials_name)?));
-    let mut header_row: Vec<String> = Vec::new();
-    if sweep {
-        header_row.push("point".into());
-        header_row.extend(keys.iter().cloned());
-    }
-    header_row.extend(trial_header());
+    let header_row = if sweep {
+        files::sweep_trial_columns(&keys)
+    } else {
+        files::trial_columns()
+    };
     trials_csv
         .write_record(&header_row)
         .map_err(|e| csv_err(&trials_path, e))?;
@@ -529,68 +539,59 @@ fn stage_all(
         w.flush().map_err(|e| io_err(&records_path, e))?;
     }
 
-    let stat_header = ["measure", "trials", "mean", "sd", "ci_low", "ci_high"];
-    let findings_header = [
-        "finding", "holds", "trials", "fraction", "ci_low", "ci_high",
-    ];
     let json;
     if sweep {
-        let mut h: Vec<String> = vec!["point".into()];
-        h.extend(keys.iter().cloned());
-        h.extend(point_columns());
-        let h: Vec<&str> = h.iter().map(String::as_str).collect();
-        stage_rows(st, "points.csv", &h, point_rows)?;
-        let mut h: Vec<String> = vec!["point".into()];
-        h.extend(keys.iter().cloned());
-        h.extend(findings_header.iter().map(|s| s.to_string()));
-        let h: Vec<&str> = h.iter().map(String::as_str).collect();
-        stage_rows(st, "point_findings.csv", &h, point_finding_rows)?;
+        stage_rows(st, files::POINTS, &files::point_columns(&keys), point_rows)?;
+        stage_rows(
+            st,
+            files::POINT_FINDINGS,
+            &files::point_finding_columns(&keys),
+            point_finding_rows,
+        )?;
         json = serde_json::json!({"points": job.points.len(), "trials_per_point": job.trials});
     } else {
         let agg = match done.pop() {
             Some((_, a)) => a,
             None => Aggregator::new(job.points[0].config.learning.moves),
         };
-        let mut h = vec!["t"];
-        h.extend(stat_header);
-        stage_rows(st, "by_time.csv", &h, agg.by_time_rows())?;
-        let mut h = vec!["stage"];
-        h.extend(stat_header);
-        stage_rows(st, "by_stage.csv", &h, agg.by_stage_rows())?;
-        stage_rows(
-            st,
-            "findings.csv",
-            &findings_header,
-            agg.findings_rows(false),
-        )?;
-        stage_rows(
-            st,
-            "findings_paper_like.csv",
-            &findings_header,
-            agg.findings_rows(true),
-        )?;
-        stage_rows(
-            st,
-            "distributions.csv",
-            &["quantity", "value", "trials", "fraction"],
-            agg.distribution_rows(),
-        )?;
-        stage_rows(
-            st,
-            "final_policies.csv",
-            &["rank", "policy", "trials", "fraction"],
-            agg.final_policy_rows(),
-        )?;
+        let findings = files::FINDING_COLUMNS.map(String::from).to_vec();
+        let tables = [
+            (files::BY_TIME, files::stat_columns("t"), agg.by_time_rows()),
+            (
+                files::BY_STAGE,
+                files::stat_columns("stage"),
+                agg.by_stage_rows(),
+            ),
+            (files::FINDINGS, findings.clone(), agg.findings_rows(false)),
+            (
+                files::FINDINGS_PAPER_LIKE,
+                findings,
+                agg.findings_rows(true),
+            ),
+            (
+                files::DISTRIBUTIONS,
+                files::DISTRIBUTION_COLUMNS.map(String::from).to_vec(),
+                agg.distribution_rows(),
+            ),
+            (
+                files::FINAL_POLICIES,
+                files::FINAL_POLICY_COLUMNS.map(String::from).to_vec(),
+                agg.final_policy_rows(),
+            ),
+        ];
+        for (name, header, rows) in tables {
+            stage_rows(st, name, &header, rows)?;
+        }
         let c = &job.points[0].config;
         summary = agg.summary_text(c.seed, c.evaluation.runs);
         json = agg.summary_json();
-        st.json("summary.json", &json)?;
+        st.json(files::SUMMARY_JSON, &json)?;
     }
-    st.bytes("summary.txt", summary.as_bytes())?;
+    st.bytes(files::SUMMARY_TXT, summary.as_bytes())?;
     st.json(
-        "manifest.json",
+        MANIFEST,
         &StudyManifest {
-            tool: "entrobot",
+            tool: TOOL,
             version: env!("CARGO_PKG_VERSION"),
             kind: job.kind,
             trials_per_point: job.trials,
@@ -608,27 +609,6 @@ fn stage_all(
         summary,
         json,
     })
-}
-
-/// The aggregate columns of `points.csv` after `point` and the swept keys.
-fn point_columns() -> Vec<String> {
-    let mut h: Vec<String> = vec![
-        "trials".into(),
-        "n_policies_mean".into(),
-        "settle_move_mean".into(),
-        "paper_like_fraction".into(),
-    ];
-    for id in FINDING_IDS {
-        for s in ["holds", "trials", "fraction", "ci_low", "ci_high"] {
-            h.push(format!("{id}_{s}"));
-        }
-    }
-    for m in Measure::ALL {
-        for s in ["mean", "sd", "ci_low", "ci_high"] {
-            h.push(format!("final_{}_{s}", m.key()));
-        }
-    }
-    h
 }
 
 fn point_row(p: usize, params: &[String], agg: &Aggregator) -> Vec<String> {

@@ -3,4 +3,5 @@
 
 mod determinism;
 mod properties;
+mod results;
 mod statistics;
