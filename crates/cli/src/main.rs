@@ -457,7 +457,7 @@ fn check_out_dir(dir: &Path) -> Result<()> {
 
 /// Whether `dir` holds an earlier result of `reproduce` (which a new one replaces whole).
 fn replaceable_reproduction(dir: &Path) -> bool {
-    entrobot_lab::results::reproduce::holds_reproduction(dir)
+    entrobot_lab::results::holds_reproduction(dir)
 }
 
 fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {

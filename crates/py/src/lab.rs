@@ -4,33 +4,17 @@
 use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
 use entrobot_lab::measures::Measure;
-use entrobot_sim::{Action, Policy, SensorState};
+use entrobot_lab::results::reproduce::{Move, run_rows, summary_rows};
+use entrobot_sim::Policy;
 use pyo3::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::config::config_of;
 use crate::value_error;
 
-// The rows of learning.csv as JSON records.
-fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<Value> {
-    trial
-        .steps
-        .iter()
-        .map(|s| {
-            json!({
-                "t": s.t,
-                "x": s.before.x,
-                "y": s.before.y,
-                "heading": s.before.heading,
-                "state": s.state,
-                "state_name": SensorState::from_bits(s.state as u8).name(),
-                "explore": s.explore,
-                "action": Action::ALL[s.action].letter(),
-                "reward": s.reward,
-                "policy": s.policy,
-            })
-        })
-        .collect()
+/// The rows of learning.csv as JSON records (the results schema's [`Move`]).
+fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<Move> {
+    trial.steps.iter().map(Move::of_learning).collect()
 }
 
 /// One learning trial: the CLI's `learn --json` document plus every move (`steps`, the rows
@@ -84,35 +68,8 @@ fn reproduce_json(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<Str
     let config = config_of(config_json, "reproduce")?;
     let doc = py.detach(|| {
         let rep = reproduce(&config, trial);
-        let mut summary = Vec::new();
-        let mut runs = Vec::new();
-        for p in &rep.policies {
-            let mut m = Map::new();
-            m.insert("policy".into(), json!(p.record.number));
-            m.insert("first_move".into(), json!(p.record.first_move));
-            m.insert("T".into(), json!(p.record.moves));
-            m.insert("spec".into(), json!(p.record.policy.robot_spec()));
-            for x in Measure::ALL {
-                let e = p.evaluation.estimate(x);
-                m.insert(
-                    format!("{}_first", x.key()),
-                    json!(p.evaluation.first().get(x)),
-                );
-                m.insert(format!("{}_mean", x.key()), json!(e.mean));
-                m.insert(format!("{}_ci95", x.key()), json!(e.half_width()));
-            }
-            m.insert("predicted_H_action".into(), json!(p.prediction.h_action));
-            summary.push(Value::Object(m));
-            for (i, r) in p.evaluation.runs.iter().enumerate() {
-                let mut m = Map::new();
-                m.insert("policy".into(), json!(p.record.number));
-                m.insert("run".into(), json!(i));
-                for x in Measure::ALL {
-                    m.insert(x.key().into(), json!(r.get(x)));
-                }
-                runs.push(Value::Object(m));
-            }
-        }
+        let summary: Vec<Value> = summary_rows(&rep).iter().map(|r| r.to_json()).collect();
+        let runs: Vec<Value> = run_rows(&rep).iter().map(|r| r.to_json()).collect();
         json!({
             "config": serde_json::to_value(&rep.config).unwrap_or(Value::Null),
             "seed": rep.config.seed,

@@ -4,10 +4,12 @@
 //!
 //! - [`reproduce`]: the files of `entrobot reproduce` (`manifest.json`, `policies.csv`,
 //!   `learning.csv`, `trajectories.csv`, `runs.csv`, `summary.csv`, `findings.json`), their
-//!   row types, [`reproduce::write_reproduction`] and [`reproduce::ReproduceDir::read`].
+//!   row types and [`reproduce::write_reproduction`]; [`read`]: [`ReproduceDir::read`], the
+//!   directory read back and checked.
 //! - [`study`]: the files of `study`, `sweep` and `merge` (`trials.csv`, `by_time.csv`, …,
 //!   `records.jsonl`, `manifest.json`): names and columns, and typed readers.
 //! - [`table`]: the CSV reader both use, every error naming its file and line.
+//! - [`contents()`]: what an output directory holds, for the rule of `--out`.
 //! - [`Transaction`]: the one staging code of every command that writes (reproduce, report,
 //!   replay, study, sweep, merge).
 //!
@@ -23,159 +25,16 @@
 //! Adding a measure to [`Measure::ALL`](crate::Measure::ALL) adds its columns to every file
 //! and reader here; nothing else lists them.
 
+mod common;
+mod contents;
+pub mod read;
 pub mod reproduce;
 mod stage;
 pub mod study;
 pub mod table;
 
+pub use common::{Invocation, MANIFEST, TOOL, WriteError};
+pub use contents::{Contents, contents, holds_reproduction};
+pub use read::ReproduceDir;
 pub use stage::{Transaction, remove_active_staging};
 pub use table::{ReadError, ReadProblem};
-
-/// A failure to write results.
-#[derive(Debug, thiserror::Error)]
-pub enum WriteError {
-    /// An I/O error on a file or directory.
-    #[error("cannot write {path}: {source}")]
-    Io {
-        /// The path.
-        path: String,
-        /// The error.
-        source: std::io::Error,
-    },
-    /// A CSV error.
-    #[error("cannot write {path}: {source}")]
-    Csv {
-        /// The path.
-        path: String,
-        /// The error.
-        source: csv::Error,
-    },
-    /// A value that JSON cannot hold.
-    #[error("cannot write {path}: {message}")]
-    Json {
-        /// The path.
-        path: String,
-        /// serde_json's message.
-        message: String,
-    },
-    /// The output path exists and is not a directory.
-    #[error("--out {path}: exists and is not a directory")]
-    NotADirectory {
-        /// The path.
-        path: String,
-    },
-    /// The output directory is not empty and may not be replaced.
-    #[error("--out {path}: the directory is not empty")]
-    NotEmpty {
-        /// The path.
-        path: String,
-    },
-    /// The results staged could not be read back (the report reads what was just staged).
-    #[error(transparent)]
-    ReadBack(#[from] ReadError),
-}
-
-/// The invocation facts recorded in a manifest: the only fields that differ between two runs
-/// of the same command.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Invocation {
-    /// The command line, as given.
-    pub command_line: Vec<String>,
-    /// Total wall time of the command so far (seconds).
-    pub wall_time_s: f64,
-}
-
-/// The `tool` field of every manifest.
-pub const TOOL: &str = "entrobot";
-
-/// The manifest of every results directory.
-pub const MANIFEST: &str = "manifest.json";
-
-/// What an output directory holds, for the rule of `--out` (a command writes into a missing
-/// or empty directory, or over an earlier result of its own kind).
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub enum Contents {
-    /// Nothing there.
-    Missing,
-    /// A directory with no entries.
-    Empty,
-    /// A path that is not a directory.
-    NotADirectory,
-    /// The result of `entrobot reproduce` (its `manifest.json` says so).
-    Reproduction,
-    /// A study's or sweep's run or shard (it has `records.jsonl`).
-    Run,
-    /// Shard directories of a run (`shard-I-of-N`), and nothing else of note.
-    Shards,
-    /// Anything else: its entry count and one of its names.
-    Other {
-        /// Entries in the directory.
-        entries: usize,
-        /// One of them.
-        example: String,
-    },
-}
-
-impl std::fmt::Display for Contents {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Contents::Missing => write!(f, "nothing"),
-            Contents::Empty => write!(f, "an empty directory"),
-            Contents::NotADirectory => write!(f, "a file, not a directory"),
-            Contents::Reproduction => write!(f, "the result of entrobot reproduce"),
-            Contents::Run => write!(f, "a study or sweep ({})", study::RECORDS),
-            Contents::Shards => write!(f, "shard directories of a study or sweep"),
-            Contents::Other { entries, example } => {
-                write!(
-                    f,
-                    "{entries} entries (such as `{example}`) that entrobot did not write"
-                )
-            }
-        }
-    }
-}
-
-/// What `dir` holds.
-pub fn contents(dir: &std::path::Path) -> Contents {
-    if !dir.exists() {
-        return Contents::Missing;
-    }
-    if !dir.is_dir() {
-        return Contents::NotADirectory;
-    }
-    let names: Vec<String> = match std::fs::read_dir(dir) {
-        Ok(d) => d
-            .flatten()
-            .map(|e| e.file_name().to_string_lossy().into_owned())
-            .collect(),
-        Err(_) => {
-            return Contents::Other {
-                entries: 0,
-                example: "(unreadable)".into(),
-            };
-        }
-    };
-    if names.is_empty() {
-        return Contents::Empty;
-    }
-    if dir.join(study::RECORDS).is_file() {
-        return Contents::Run;
-    }
-    if reproduce::holds_reproduction(dir) {
-        return Contents::Reproduction;
-    }
-    let shard = |n: &str| {
-        n.strip_prefix("shard-")
-            .and_then(|r| r.split_once("-of-"))
-            .is_some_and(|(i, c)| i.parse::<u64>().is_ok() && c.parse::<u64>().is_ok())
-    };
-    if names.iter().all(|n| shard(n) || n == study::LOCK) {
-        return Contents::Shards;
-    }
-    let mut sorted = names;
-    sorted.sort();
-    Contents::Other {
-        entries: sorted.len(),
-        example: sorted[0].clone(),
-    }
-}

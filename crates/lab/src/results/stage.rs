@@ -29,7 +29,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use serde::Serialize;
 
-use super::WriteError;
+use super::common::WriteError;
 
 /// Staging directories of this process not yet committed or removed: a signal handler removes
 /// them ([`remove_active_staging`]); a commit holds the lock while it renames, so a signal

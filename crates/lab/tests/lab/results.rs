@@ -6,7 +6,8 @@ use std::sync::atomic::AtomicBool;
 
 use entrobot_lab::ExperimentConfig;
 use entrobot_lab::experiment::reproduce;
-use entrobot_lab::results::reproduce::{ReproduceDir, ReproduceRows, write_reproduction};
+use entrobot_lab::results::ReproduceDir;
+use entrobot_lab::results::reproduce::{ReproduceRows, write_reproduction};
 use entrobot_lab::results::study as files;
 use entrobot_lab::results::table::{Table, opt_cell};
 use entrobot_lab::results::{Invocation, Transaction};
