@@ -4,7 +4,7 @@
 //! sample and where a trial like the paper's is.
 
 use entrobot_sim::{Action, PolicyRecord, SensorState};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::ExperimentConfig;
 use crate::experiment::learning_trial;
@@ -61,7 +61,7 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
 }
 
 /// The comparison of one trial with the paper's.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Comparison {
     /// Whether the trial is paper-like ([`paper_like`]).
     pub paper_like: bool,

@@ -6,7 +6,7 @@ use crate::arena;
 use crate::chart::{
     Axis, DARK, Entry, INK, LIGHT, LineChart, MID, Marker, Rgb, Series, SeriesKind as Kind,
 };
-use crate::data::{Estimate, Results};
+use crate::data::{MeasureSummary, Results};
 use crate::png::{PngError, svg_to_png};
 
 pub use crate::chart::SeriesKind;
@@ -75,7 +75,7 @@ pub(crate) struct Drawn {
 /// The series of one measure: its band (when there are intervals), its mean and, with more
 /// than one run, its first run.
 fn measure_lines(r: &Results, key: &str, label: &str, color: Rgb, marker: Marker) -> Vec<Series> {
-    let est: Vec<(f64, Estimate)> = r
+    let est: Vec<(f64, MeasureSummary)> = r
         .summary
         .iter()
         .map(|s| (s.policy as f64, s.get(key)))
@@ -97,7 +97,7 @@ fn measure_lines(r: &Results, key: &str, label: &str, color: Rgb, marker: Marker
                 .collect(),
         });
     }
-    let runs = r.manifest.runs;
+    let runs = r.manifest.config.evaluation.runs;
     lines.push(Series {
         name: if runs == 1 {
             format!("{label} (one run)")
@@ -130,7 +130,7 @@ fn measure_legend(r: &Results, measures: &[(&str, Rgb, Marker)]) -> Vec<Entry> {
         .iter()
         .map(|&(l, c, m)| Entry::new(l, Kind::Solid, c, m))
         .collect();
-    let runs = r.manifest.runs;
+    let runs = r.manifest.config.evaluation.runs;
     if runs == 1 {
         e.push(Entry::new(
             "one run per policy",
@@ -248,13 +248,13 @@ fn entropy_figure(r: &Results) -> Drawn {
 }
 
 fn runs_phrase(r: &Results) -> String {
-    if r.manifest.runs == 1 {
+    if r.manifest.config.evaluation.runs == 1 {
         "a single run per policy (the paper's protocol), so there is no interval".into()
     } else {
         format!(
             "lines are the mean over {} runs with its 95% confidence band, hollow markers the \
              first run alone (the paper's single-run value)",
-            r.manifest.runs
+            r.manifest.config.evaluation.runs
         )
     }
 }
@@ -307,7 +307,7 @@ fn total_reward_figure(r: &Results) -> Drawn {
         caption: format!(
             "Total reward in points of a frozen run of {} moves, per policy: {} (the paper's \
              Figure 5).",
-            r.manifest.evaluation_moves,
+            r.manifest.config.evaluation.moves,
             runs_phrase(r)
         ),
         svg,
@@ -318,10 +318,13 @@ fn total_reward_figure(r: &Results) -> Drawn {
 fn predicted_figure(r: &Results) -> Drawn {
     let mut lines = Vec::new();
     let mean_name = |l: &str| {
-        if r.manifest.runs == 1 {
+        if r.manifest.config.evaluation.runs == 1 {
             format!("observed {l} (one run)")
         } else {
-            format!("observed {l} (mean of {} runs)", r.manifest.runs)
+            format!(
+                "observed {l} (mean of {} runs)",
+                r.manifest.config.evaluation.runs
+            )
         }
     };
     for (key, label, color, m, pred) in [
@@ -360,10 +363,13 @@ fn predicted_figure(r: &Results) -> Drawn {
             band: Vec::new(),
         });
     }
-    let observed = if r.manifest.runs == 1 {
+    let observed = if r.manifest.config.evaluation.runs == 1 {
         "observed (one run)".to_string()
     } else {
-        format!("observed (mean of {} runs)", r.manifest.runs)
+        format!(
+            "observed (mean of {} runs)",
+            r.manifest.config.evaluation.runs
+        )
     };
     let legend = [
         Entry::new("H(A) action", Kind::Solid, MID, Marker::Triangle),

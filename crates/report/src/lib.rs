@@ -30,7 +30,8 @@
 //! ```
 //! use entrobot_lab::config::ExperimentConfig;
 //! use entrobot_lab::experiment::reproduce;
-//! use entrobot_lab::output::{Invocation, write_reproduction};
+//! use entrobot_lab::results::Invocation;
+//! use entrobot_lab::results::reproduce::write_reproduction;
 //!
 //! let dir = tempfile::tempdir().unwrap();
 //! let config = ExperimentConfig { seed: 1, ..Default::default() };

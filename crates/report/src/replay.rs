@@ -17,7 +17,7 @@ use entrobot_sim::{Body, SensorState};
 use serde_json::json;
 
 use crate::ReportError;
-use crate::data::{ACTION_LETTERS, Move, Results};
+use crate::data::{Move, Results};
 use crate::html::esc;
 
 /// Which recorded trajectory to replay.
@@ -138,13 +138,13 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
         seen[s.state as usize] = true;
     }
     let table_states: Vec<usize> = (0..16).filter(|&s| seen[s]).collect();
-    let body = Body::of(&m.world);
+    let body = Body::of(&m.config.world);
     let meta = json!({
         "title": title,
         "kind": kind,
         "n": moves.len(),
         "first_t": moves.first().map_or(0, |m| m.t),
-        "arena": [m.world.arena_width, m.world.arena_height],
+        "arena": [m.config.world.arena_width, m.config.world.arena_height],
         "body": {
             "side": body.side,
             "corners": body.corners(),
@@ -153,7 +153,7 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
         },
         "trail": TRAIL,
         "states": SensorState::all().map(|s| s.name()).collect::<Vec<_>>(),
-        "actions": ACTION_LETTERS,
+        "actions": entrobot_sim::Action::ALL.map(|a| a.letter()),
         "table_states": table_states,
         "policies": r.policies.iter().map(|p| json!({
             "number": p.number, "first_move": p.first_move, "T": p.moves, "actions": p.actions,

@@ -8,6 +8,10 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use entrobot_lab::results::study::{self as files, FindingRow, StatRow};
+use entrobot_lab::results::table::{Table, read_json, read_text};
+use entrobot_lab::results::{MANIFEST, ReadError};
+
 use crate::chart::{Axis, Entry, LineChart, Marker, PALETTE, Series, SeriesKind, inline_svg};
 use crate::figures::png_name;
 use crate::html::esc;
@@ -16,30 +20,9 @@ use crate::png::{PngError, svg_to_png};
 /// A failure to read a study or sweep directory or to draw its figures.
 #[derive(Debug, thiserror::Error)]
 pub enum StudyReportError {
-    /// A file could not be opened or read.
-    #[error("cannot read {}: {source}", path.display())]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// A CSV file could not be opened or is malformed.
-    #[error("{}: {source}", path.display())]
-    Csv {
-        /// The file.
-        path: PathBuf,
-        /// The CSV reader's error (with its line).
-        source: csv::Error,
-    },
-    /// A JSON file is malformed.
-    #[error("{}: {source}", path.display())]
-    Json {
-        /// The file.
-        path: PathBuf,
-        /// The JSON parser's error (with its line).
-        source: serde_json::Error,
-    },
+    /// A file of the directory is missing or malformed.
+    #[error(transparent)]
+    Read(#[from] ReadError),
     /// A figure could not be rendered as PNG.
     #[error("cannot draw figures/{file}: {source}")]
     Draw {
@@ -52,42 +35,10 @@ pub enum StudyReportError {
 
 type Res<T> = Result<T, StudyReportError>;
 
-/// Rows of a CSV file as maps from column to cell.
-fn read_csv(path: &Path) -> Res<Vec<BTreeMap<String, String>>> {
-    let bad = |source| StudyReportError::Csv {
-        path: path.to_path_buf(),
-        source,
-    };
-    let file = std::fs::File::open(path).map_err(|source| StudyReportError::Read {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let mut r = csv::Reader::from_reader(std::io::BufReader::new(file));
-    let header: Vec<String> = r.headers().map_err(bad)?.iter().map(String::from).collect();
-    let mut rows = Vec::new();
-    for rec in r.records() {
-        let rec = rec.map_err(bad)?;
-        rows.push(
-            header
-                .iter()
-                .cloned()
-                .zip(rec.iter().map(String::from))
-                .collect(),
-        );
-    }
-    Ok(rows)
-}
-
-/// The text of a file.
-fn read_text(path: &Path) -> Res<String> {
-    std::fs::read_to_string(path).map_err(|source| StudyReportError::Read {
-        path: path.to_path_buf(),
-        source,
-    })
-}
-
-fn num(row: &BTreeMap<String, String>, key: &str) -> Option<f64> {
-    row.get(key).and_then(|v| v.parse().ok())
+/// A finite number in the column `key` of a `points.csv` row.
+fn num(t: &Table, rec: &csv::StringRecord, key: &str) -> Option<f64> {
+    let c = t.col(key).ok()?;
+    t.text(rec, c).parse().ok().filter(|v: &f64| v.is_finite())
 }
 
 /// A series: name, `(x, mean, low, high)` points (low/high equal to the mean when there is no
@@ -211,19 +162,13 @@ impl StudyFigure {
 }
 
 /// The learning-time series of `measure` from `by_time.csv` rows (checkpoints only).
-fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> Curve {
+fn time_series(rows: &[StatRow], measure: &str, name: &str) -> Curve {
     let points = rows
         .iter()
-        .filter(|r| r.get("measure").map(String::as_str) == Some(measure))
+        .filter(|r| r.measure == measure)
         .filter_map(|r| {
-            let t = num(r, "t")?;
-            let m = num(r, "mean")?;
-            Some((
-                t,
-                m,
-                num(r, "ci_low").unwrap_or(m),
-                num(r, "ci_high").unwrap_or(m),
-            ))
+            let (t, m) = (r.at()?, r.mean);
+            Some((t, m, r.ci_low.unwrap_or(m), r.ci_high.unwrap_or(m)))
         })
         .collect();
     Curve {
@@ -235,11 +180,8 @@ fn time_series(rows: &[BTreeMap<String, String>], measure: &str, name: &str) -> 
 /// The study figures of the study directory `dir`: entropy and total reward against
 /// learning time, with 95% bands over trials.
 pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
-    let rows = read_csv(&dir.join("by_time.csv"))?;
-    let trials = rows
-        .iter()
-        .find_map(|r| r.get("trials").cloned())
-        .unwrap_or_default();
+    let rows = files::read_stats(&dir.join(files::BY_TIME), "t")?;
+    let trials = rows.first().map_or(String::new(), |r| r.trials.to_string());
     let entropy = [
         ("H_state", "H(S) state"),
         ("H_action", "H(A) action"),
@@ -289,16 +231,16 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
 }
 
 fn findings_table(dir: &Path) -> Res<String> {
-    let all = read_csv(&dir.join("findings.csv"))?;
-    let paper = read_csv(&dir.join("findings_paper_like.csv"))?;
-    let cell = |r: Option<&BTreeMap<String, String>>| match r {
-        Some(r) if !r["fraction"].is_empty() => format!(
+    let all = files::read_findings(&dir.join(files::FINDINGS))?;
+    let paper = files::read_findings(&dir.join(files::FINDINGS_PAPER_LIKE))?;
+    let cell = |r: Option<&FindingRow>| match r {
+        Some(r) if r.fraction.is_some() => format!(
             "{:.3} [{:.3}, {:.3}]<span class=\"sub\">{} of {} trials</span>",
-            num(r, "fraction").unwrap_or(0.0),
-            num(r, "ci_low").unwrap_or(0.0),
-            num(r, "ci_high").unwrap_or(0.0),
-            esc(&r["holds"]),
-            esc(&r["trials"])
+            r.fraction.unwrap_or(0.0),
+            r.ci_low.unwrap_or(0.0),
+            r.ci_high.unwrap_or(0.0),
+            r.holds,
+            r.trials
         ),
         _ => "n/a (no trial)".to_string(),
     };
@@ -306,8 +248,8 @@ fn findings_table(dir: &Path) -> Res<String> {
         "<table><thead><tr><th>finding</th><th>all trials: fraction [95% Wilson]</th><th>paper-like trials</th></tr></thead><tbody>",
     );
     for r in &all {
-        let id = &r["finding"];
-        let p = paper.iter().find(|p| &p["finding"] == id);
+        let id = &r.finding;
+        let p = paper.iter().find(|p| &p.finding == id);
         let _ = write!(
             s,
             "<tr><td>{}</td><td>{}</td><td>{}</td></tr>",
@@ -324,7 +266,7 @@ fn findings_table(dir: &Path) -> Res<String> {
 /// relative to `dir` with their bytes.
 pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
     let figures = study_figures(dir)?;
-    let summary = read_text(&dir.join("summary.txt"))?;
+    let summary = read_text(&dir.join(files::SUMMARY_TXT))?;
     let mut h = String::from(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>entrobot study</title><style>\
          body{font-family:system-ui,sans-serif;max-width:1100px;margin:0 auto;padding:1em 1.5em;color:#222}\
@@ -334,16 +276,10 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
          </style></head><body>\n<h1>entrobot study: how often do the paper's findings hold?</h1>\n",
     );
     // The stated answer, as summary.json gives it (every number from the study).
-    let answer: Vec<String> = std::fs::read_to_string(dir.join("summary.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-        .and_then(|j| {
-            j["answer"]["text"].as_array().map(|v| {
-                v.iter()
-                    .filter_map(|l| l.as_str().map(String::from))
-                    .collect()
-            })
-        })
+    // (A study written before the answer existed has none: the page then opens with the
+    // findings.)
+    let answer: Vec<String> = files::read_summary(&dir.join(files::SUMMARY_JSON))
+        .map(|j| j.answer.text)
         .unwrap_or_default();
     if let Some((head, items)) = answer.split_first() {
         let _ = write!(
@@ -384,9 +320,7 @@ pub fn render_study(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
 /// chose against the swept key, with 95% intervals, one line per combination of the other
 /// swept keys.
 pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
-    let path = dir.join("manifest.json");
-    let manifest: serde_json::Value = serde_json::from_str(&read_text(&path)?)
-        .map_err(|source| StudyReportError::Json { path, source })?;
+    let manifest: serde_json::Value = read_json(&dir.join(MANIFEST))?;
     let fig = &manifest["job"]["figure"];
     let (Some(x), Some(measure)) = (fig["x"].as_str(), fig["measure"].as_str()) else {
         return Ok(Vec::new());
@@ -399,7 +333,7 @@ pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
                 .collect()
         })
         .unwrap_or_default();
-    let rows = read_csv(&dir.join("points.csv"))?;
+    let table = files::read_points(&dir.join(files::POINTS), &keys)?;
     let is_finding = measure.starts_with('C');
     let (mean, lo, hi) = if is_finding {
         (
@@ -418,20 +352,20 @@ pub fn render_sweep(dir: &Path) -> Res<Vec<(PathBuf, Vec<u8>)>> {
         (m.clone(), m.clone(), m)
     };
     let mut groups: BTreeMap<String, Vec<(f64, f64, f64, f64)>> = BTreeMap::new();
-    for r in &rows {
+    for (_, r) in table.rows() {
         let label: Vec<String> = keys
             .iter()
             .filter(|k| k.as_str() != x)
-            .map(|k| format!("{k} = {}", r[k]))
+            .map(|k| format!("{k} = {}", table.col(k).map_or("", |c| table.text(r, c))))
             .collect();
-        let (Some(xv), Some(m)) = (num(r, x), num(r, &mean)) else {
+        let (Some(xv), Some(m)) = (num(&table, r, x), num(&table, r, &mean)) else {
             continue;
         };
         groups.entry(label.join(", ")).or_default().push((
             xv,
             m,
-            num(r, &lo).unwrap_or(m),
-            num(r, &hi).unwrap_or(m),
+            num(&table, r, &lo).unwrap_or(m),
+            num(&table, r, &hi).unwrap_or(m),
         ));
     }
     let series: Vec<Curve> = groups
