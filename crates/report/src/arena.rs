@@ -2,9 +2,10 @@
 //! body and sensors drawn where the simulator puts them, [`entrobot_sim::Body`]), and the 16
 //! sensor states.
 
-use crate::chart::{Anchor, Axis, BLACK, BORDER, INK, Rgb, Svg, WHITE, num};
+use crate::chart::{
+    Anchor, Axis, BLACK, BORDER, Drawn, INK, Rgb, SeriesInfo, SeriesKind, Svg, WHITE, num,
+};
 use crate::data::{Move, Results};
-use crate::figures::{Drawn, SeriesInfo, SeriesKind};
 use entrobot_sim::{Body, Pose, SensorState};
 
 const START: Rgb = Rgb(0x1e, 0x7a, 0x3a);
@@ -52,7 +53,7 @@ fn robot(
 }
 
 pub(crate) fn arena_figure(r: &Results) -> Drawn {
-    let w = &r.manifest.world;
+    let w = &r.manifest.config.world;
     let (aw, ah) = (w.arena_width, w.arena_height);
     let body = Body::of(w);
     let pad = 8.0f64; // cm of dark border drawn around the white area
@@ -197,7 +198,7 @@ pub(crate) fn arena_figure(r: &Results) -> Drawn {
              start pose): the path of the robot's centre, the start pose and the pose before the \
              last move drawn as the {} cm square body with a line towards its front and its four \
              corner sensors, filled where the sensor reads dark.",
-            r.manifest.evaluation_moves, w.robot_width
+            r.manifest.config.evaluation.moves, w.robot_width
         ),
         svg: svg.finish(),
         series,

@@ -4,10 +4,11 @@
 
 use std::fmt::Write;
 
+use entrobot_lab::Measure;
 use entrobot_sim::SensorState;
 
 use crate::chart::inline_svg;
-use crate::data::{Estimate, MEASURE_KEYS, Results};
+use crate::data::{MeasureSummary, Results};
 use crate::figures::Figure;
 
 /// Escapes text for HTML content and attribute values.
@@ -76,7 +77,7 @@ td.spec{text-align:left;white-space:normal;min-width:14em;max-width:26em}td.spec
 
 /// `mean ± half-width` with `d` decimals, or the bare value when there is no interval (a
 /// single run).
-fn fmt_est(e: &Estimate, d: usize, first: bool) -> String {
+fn fmt_est(e: &MeasureSummary, d: usize, first: bool) -> String {
     let mut s = match e.ci95 {
         Some(h) => format!("{:.d$} ± {h:.d$}", e.mean),
         None => format!("{:.d$}", e.mean),
@@ -179,14 +180,18 @@ fn measures_table(r: &Results) -> String {
         ("H_R2", "H(R2)", 3),
         ("total_reward", "total reward", 1),
     ];
-    debug_assert!(labels.iter().all(|(k, _, _)| MEASURE_KEYS.contains(k)));
+    debug_assert!(
+        labels
+            .iter()
+            .all(|(k, _, _)| Measure::ALL.iter().any(|m| m.key() == *k))
+    );
     let mut s = String::from("<div class=\"wide\">");
     s.push_str("<table id=\"measures\"><thead><tr><th>policy</th><th>first move</th><th>T</th><th>runs</th>");
     for (_, l, _) in labels {
         let _ = write!(s, "<th>{l}</th>");
     }
     s.push_str("<th>predicted H(A)</th><th>predicted H(S)</th><th class=\"l\">actions (state=action)</th></tr></thead><tbody>");
-    let many = r.manifest.runs > 1;
+    let many = r.manifest.config.evaluation.runs > 1;
     for row in &r.summary {
         let _ = write!(
             s,
@@ -239,21 +244,11 @@ fn findings_list(r: &Results) -> String {
 /// The trial index and the closing lines of `reproduce` (`findings.json`'s `trial` and
 /// `comparison.lines`; absent in directories written before they existed).
 fn trial_and_comparison(r: &Results) -> (Option<u64>, Vec<String>) {
-    let doc: Option<serde_json::Value> = std::fs::read_to_string(r.dir.join("findings.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str(&t).ok());
-    let Some(doc) = doc else {
-        return (None, Vec::new());
-    };
-    let lines = doc["comparison"]["lines"]
-        .as_array()
-        .map(|v| {
-            v.iter()
-                .filter_map(|l| l.as_str().map(String::from))
-                .collect()
-        })
-        .unwrap_or_default();
-    (doc["trial"].as_u64(), lines)
+    let lines = r
+        .comparison
+        .as_ref()
+        .map_or_else(Vec::new, |c| c.lines.clone());
+    (Some(r.trial), lines)
 }
 
 /// The whole `report.html`.
@@ -273,18 +268,26 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
          this page is read from the results directory's files; nothing is recomputed.</p>\n",
         seed = m.seed,
         ver = esc(&m.version),
-        lm = m.learning_moves,
+        lm = m.config.learning.moves,
         np = r.policies.len(),
-        runs = m.runs,
-        plural = if m.runs == 1 { "" } else { "s" },
-        em = m.evaluation_moves,
+        runs = m.config.evaluation.runs,
+        plural = if m.config.evaluation.runs == 1 {
+            ""
+        } else {
+            "s"
+        },
+        em = m.config.evaluation.moves,
     );
     h.push_str("<nav><a href=\"#config\">configuration</a> · <a href=\"#policies\">Table 1</a> · <a href=\"#measures-h\">measures</a> · <a href=\"#figures\">figures</a> · <a href=\"#findings-h\">findings</a> · <a href=\"replay.html\">replay of the learning trial</a></nav>\n");
 
     // Configuration.
     h.push_str("<h2 id=\"config\">Configuration</h2>");
     let mut kv = Vec::new();
-    flatten("", &m.config, &mut kv);
+    flatten(
+        "",
+        &serde_json::to_value(&m.config).unwrap_or_default(),
+        &mut kv,
+    );
     h.push_str(
         "<table id=\"configuration\"><thead><tr><th>key</th><th>value</th></tr></thead><tbody>",
     );
@@ -297,11 +300,11 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
         );
     }
     h.push_str("</tbody></table>");
-    if !m.command_line.is_empty() {
+    if !m.invocation.command_line.is_empty() {
         let _ = write!(
             h,
             "<p class=\"note\">Written by <code>{}</code>.</p>",
-            esc(&m.command_line.join(" "))
+            esc(&m.invocation.command_line.join(" "))
         );
     }
 
@@ -332,15 +335,19 @@ pub fn report_html(r: &Results, figures: &[Figure]) -> String {
          policy frozen and run {} time{} for {} moves from the start pose; entropies in bits, \
          total reward in points{}{}. Predicted entropies assume the \
          states met in the learning trial are met uniformly.</p>{}",
-        m.runs,
-        if m.runs == 1 { "" } else { "s" },
-        m.evaluation_moves,
-        if m.runs == 1 {
+        m.config.evaluation.runs,
+        if m.config.evaluation.runs == 1 {
+            ""
+        } else {
+            "s"
+        },
+        m.config.evaluation.moves,
+        if m.config.evaluation.runs == 1 {
             ": each cell is the value of the single run (the paper's protocol)"
         } else {
             ", as mean ± 95% half-width"
         },
-        if m.runs > 1 {
+        if m.config.evaluation.runs > 1 {
             ", with the first run's value (the paper's protocol) below"
         } else {
             ""

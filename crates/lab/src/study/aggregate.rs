@@ -5,15 +5,13 @@
 use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 
-use serde::Serialize;
-
 use super::answer::{PowerEffects, answer, answer_text, finding_json};
+use super::finding_count::{FindingCount, finding_cells};
 use super::record::{TrialRecord, checkpoints, policy_at};
 use crate::measures::Measure;
-use crate::stats::{Estimate, Z95};
+use crate::stats::Estimate;
 
-/// The findings in record order.
-pub const FINDING_IDS: [&str; 7] = ["C1", "C2s", "C2a", "C3", "C4", "C5", "C6"];
+pub use crate::findings::FINDING_IDS;
 
 /// How many first paper-like trial indices are kept.
 const FIRST_PAPER_LIKE: usize = 10;
@@ -46,48 +44,6 @@ impl Accumulator {
     }
 }
 
-/// The 95% Wilson score interval of `k` successes in `n` trials (`None` when `n = 0`).
-pub fn wilson(k: u64, n: u64) -> Option<(f64, f64)> {
-    if n == 0 {
-        return None;
-    }
-    let (k, n) = (k as f64, n as f64);
-    let z2 = Z95 * Z95;
-    let p = k / n;
-    let denom = 1.0 + z2 / n;
-    let centre = (p + z2 / (2.0 * n)) / denom;
-    let half = Z95 / denom * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt();
-    Some(((centre - half).max(0.0), (centre + half).min(1.0)))
-}
-
-/// How often one finding held.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
-pub struct FindingCount {
-    /// Trials where it holds.
-    pub holds: u64,
-    /// Trials where it applies.
-    pub trials: u64,
-}
-
-impl FindingCount {
-    /// `holds / trials`, `None` with no trial.
-    pub fn fraction(&self) -> Option<f64> {
-        (self.trials > 0).then(|| self.holds as f64 / self.trials as f64)
-    }
-
-    /// The Wilson interval.
-    pub fn interval(&self) -> Option<(f64, f64)> {
-        wilson(self.holds, self.trials)
-    }
-
-    pub(super) fn push(&mut self, f: Option<bool>) {
-        if let Some(h) = f {
-            self.trials += 1;
-            self.holds += h as u64;
-        }
-    }
-}
-
 type Measures = [Accumulator; Measure::COUNT];
 
 fn push_all(acc: &mut Measures, means: &[f64; Measure::COUNT]) {
@@ -116,20 +72,6 @@ pub struct Aggregator {
     first_paper_like: Vec<u64>,
     first_paper_like_8: Vec<u64>,
     answer: PowerEffects,
-}
-
-/// A finding's cells in `findings.csv` order: `finding, holds, trials, fraction, ci_low,
-/// ci_high`.
-pub(super) fn finding_cells(id: &str, c: &FindingCount) -> Vec<String> {
-    let ci = c.interval();
-    vec![
-        id.to_string(),
-        c.holds.to_string(),
-        c.trials.to_string(),
-        fmt_opt(c.fraction()),
-        fmt_opt(ci.map(|x| x.0)),
-        fmt_opt(ci.map(|x| x.1)),
-    ]
 }
 
 fn fmt_opt(v: Option<f64>) -> String {
@@ -561,24 +503,6 @@ impl Aggregator {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn wilson_known_values() {
-        // Known values (z = 1.96): 0/10 -> [0, 0.2775], 10/10 -> [0.7225, 1],
-        // 5/10 -> [0.2366, 0.7634], 81/263 -> [0.2553, 0.3662].
-        let close = |a: (f64, f64), b: (f64, f64)| {
-            assert!(
-                (a.0 - b.0).abs() < 5e-5 && (a.1 - b.1).abs() < 5e-5,
-                "{a:?} vs {b:?}"
-            )
-        };
-        close(wilson(0, 10).unwrap(), (0.0, 0.2775));
-        close(wilson(10, 10).unwrap(), (0.7225, 1.0));
-        close(wilson(5, 10).unwrap(), (0.2366, 0.7634));
-        close(wilson(81, 263).unwrap(), (0.2553, 0.3662));
-        close(wilson(1, 1).unwrap(), (0.2065, 1.0));
-        assert_eq!(wilson(0, 0), None);
-    }
 
     #[test]
     fn accumulator_matches_estimate() {

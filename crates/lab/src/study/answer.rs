@@ -6,10 +6,12 @@ use std::fmt::Write as _;
 
 use serde_json::{Value, json};
 
-use super::aggregate::{FINDING_IDS, FindingCount, finding_cells};
+use super::finding_count::{FindingCount, finding_cells};
 use super::record::TrialRecord;
 use crate::effects::{EFFECT_COUNT, EFFECTS, EffectKind, EffectSummary, summarize};
+use crate::findings::FINDING_IDS;
 use crate::measures::Measure;
+use crate::results::study::effect_summary_columns;
 
 /// The findings along the power ladder and the effects of one point's trials.
 #[derive(Debug, Clone)]
@@ -133,14 +135,6 @@ pub fn finding_json(id: &str, c: &FindingCount) -> Value {
     })
 }
 
-/// The columns of `effects.csv` after `trial`: each effect's key, then `<key>_se`.
-pub fn effect_columns() -> Vec<String> {
-    EFFECTS
-        .iter()
-        .flat_map(|k| [k.key(), format!("{}_se", k.key())])
-        .collect()
-}
-
 /// One trial's `effects.csv` cells after `trial` (empty where undefined).
 pub fn effect_cells(r: &TrialRecord) -> Vec<String> {
     let cell = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
@@ -150,23 +144,11 @@ pub fn effect_cells(r: &TrialRecord) -> Vec<String> {
         .collect()
 }
 
-/// The over-trial columns of one effect in `points.csv`.
-pub fn summary_columns(kind: EffectKind) -> Vec<String> {
-    let key = kind.key();
-    let mut v: Vec<String> = ["mean", "ci_low", "ci_high", "median", "q1", "q3"]
-        .iter()
-        .map(|s| format!("{key}_{s}"))
-        .collect();
-    v.extend(kind.above().iter().map(|t| format!("{key}_gt_{t}")));
-    v.extend(kind.below().iter().map(|t| format!("{key}_lt_{t}")));
-    v
-}
-
-/// The cells of [`summary_columns`] (empty without a value).
+/// The cells of [`effect_summary_columns`] (empty without a value).
 pub fn summary_cells(kind: EffectKind, s: Option<&EffectSummary>) -> Vec<String> {
     let opt = |v: Option<f64>| v.map_or(String::new(), |x| x.to_string());
     match s {
-        None => vec![String::new(); summary_columns(kind).len()],
+        None => vec![String::new(); effect_summary_columns(kind).len()],
         Some(s) => {
             let mut v = vec![
                 s.mean.to_string(),
@@ -370,21 +352,8 @@ pub fn answer_text(lines: &[String]) -> String {
     s
 }
 
-/// The columns `points.csv` adds for the answer: `runs`, each effect's over-trial
-/// statistics ([`summary_columns`]), then each finding's fraction at each rung of `rungs`
-/// (`C1_fraction_at_5`, …; the union of the points' ladders).
-pub fn point_columns(rungs: &[u64]) -> Vec<String> {
-    let mut h = vec!["runs".to_string()];
-    for k in EFFECTS {
-        h.extend(summary_columns(k));
-    }
-    for r in rungs {
-        h.extend(FINDING_IDS.iter().map(|id| format!("{id}_fraction_at_{r}")));
-    }
-    h
-}
-
-/// The cells of [`point_columns`] for one point (a rung not on its ladder: empty cells).
+/// The cells of [`point_answer_columns`](crate::results::study::point_answer_columns) for one
+/// point (a rung not on its ladder: empty cells).
 pub fn point_cells(pe: &PowerEffects, rungs: &[u64]) -> Vec<String> {
     let mut row = vec![pe.runs().to_string()];
     for (k, s) in EFFECTS.iter().zip(pe.summaries(false)) {

@@ -17,19 +17,23 @@
 
 mod aggregate;
 mod answer;
+mod finding_count;
 mod plan;
 mod record;
 mod run;
 
-pub use aggregate::{Accumulator, Aggregator, FINDING_IDS, FindingCount, wilson};
-pub use answer::{PowerEffects, effect_columns};
+pub use crate::results::study::effect_columns;
+pub use aggregate::{Accumulator, Aggregator, FINDING_IDS};
+pub use answer::PowerEffects;
+pub use finding_count::{FindingCount, wilson};
 pub use plan::{FigureSpec, Plan, PlanError, PlanProblem, figure_measures, parse_plan};
 pub use record::{
     Change, Header, PolicySummary, RECORDS_FILE, RecordsReader, STORY, TrialRecord, checkpoints,
     paper_like, policy_at, story_changes,
 };
 pub use run::{
-    Finished, Outcome, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume, run_units,
+    Finished, Outcome, Pending, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume,
+    run_units,
 };
 
 use serde::{Deserialize, Serialize};
@@ -64,8 +68,8 @@ impl StudyError {
     }
 }
 
-impl From<crate::output::OutputError> for StudyError {
-    fn from(e: crate::output::OutputError) -> Self {
+impl From<crate::results::WriteError> for StudyError {
+    fn from(e: crate::results::WriteError) -> Self {
         StudyError::Message(e.to_string())
     }
 }

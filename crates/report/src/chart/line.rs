@@ -409,3 +409,24 @@ fn legend(
 pub fn inline_svg(svg: &str) -> &str {
     svg.find("<svg").map_or(svg, |i| &svg[i..])
 }
+
+/// A plotted series: its name, how it is drawn, and its number of points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeriesInfo {
+    /// Its name (the legend names its measure).
+    pub name: String,
+    /// How it is drawn.
+    pub kind: SeriesKind,
+    /// The stroke or fill colour, as `#RRGGBB` (as the SVG writes it).
+    pub color: String,
+    /// Number of data points.
+    pub points: usize,
+}
+
+/// A figure before its PNG is rendered.
+pub(crate) struct Drawn {
+    pub(crate) title: String,
+    pub(crate) caption: String,
+    pub(crate) svg: String,
+    pub(crate) series: Vec<SeriesInfo>,
+}
