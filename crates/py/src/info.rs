@@ -3,7 +3,7 @@
 
 use entrobot_info::{self as info, Ensemble, Estimator, Symbol};
 use entrobot_lab::analysis::{estimator_name, parse_estimator};
-use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
+use numpy::{PyArray1, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -138,10 +138,15 @@ fn active_info(x: &Bound<'_, PyAny>, k: usize) -> PyResult<f64> {
 }
 
 #[pyfunction]
-fn local_active_info(x: &Bound<'_, PyAny>, k: usize) -> PyResult<Vec<f64>> {
+fn local_active_info<'py>(
+    py: Python<'py>,
+    x: &Bound<'py, PyAny>,
+    k: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let d = data(x, "series")?;
-    with_one!(d, |r| info::local_active_information(&r, k)
-        .map_err(value_error))
+    let v = with_one!(d, |r| info::local_active_information(&r, k)
+        .map_err(value_error))?;
+    Ok(PyArray1::from_vec(py, v))
 }
 
 #[pyfunction]
@@ -158,10 +163,15 @@ fn mutual_info(x: &Bound<'_, PyAny>, y: &Bound<'_, PyAny>) -> PyResult<f64> {
 }
 
 #[pyfunction]
-fn local_mutual_info(x: &Bound<'_, PyAny>, y: &Bound<'_, PyAny>) -> PyResult<Vec<f64>> {
+fn local_mutual_info<'py>(
+    py: Python<'py>,
+    x: &Bound<'py, PyAny>,
+    y: &Bound<'py, PyAny>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (a, b) = (data(x, "xs")?, data(y, "ys")?);
-    with_two!(a, b, |p, q| info::local_mutual_information(&p, &q)
-        .map_err(value_error))
+    let v = with_two!(a, b, |p, q| info::local_mutual_information(&p, &q)
+        .map_err(value_error))?;
+    Ok(PyArray1::from_vec(py, v))
 }
 
 /// `H(x | y)`.
@@ -184,14 +194,16 @@ fn transfer_entropy(
 }
 
 #[pyfunction]
-fn local_transfer_entropy(
-    source: &Bound<'_, PyAny>,
-    target: &Bound<'_, PyAny>,
+fn local_transfer_entropy<'py>(
+    py: Python<'py>,
+    source: &Bound<'py, PyAny>,
+    target: &Bound<'py, PyAny>,
     k: usize,
-) -> PyResult<Vec<f64>> {
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
     let (a, b) = (data(source, "source")?, data(target, "target")?);
-    with_two!(a, b, |p, q| info::local_transfer_entropy(&p, &q, k)
-        .map_err(value_error))
+    let v = with_two!(a, b, |p, q| info::local_transfer_entropy(&p, &q, k)
+        .map_err(value_error))?;
+    Ok(PyArray1::from_vec(py, v))
 }
 
 macro_rules! with_three {

@@ -11,8 +11,10 @@
 //! | `config` | `entrobot._config` | configuration keys, validation |
 //! | `env` (`env::vector`, `env::render`) | `entrobot.env` | `RobotCore`, `VecCore`, rendering |
 //! | `info` | `entrobot.info` | the information measures on numpy arrays |
+//! | `compat` | `entrobot.compat.pyinform` | PyInform's `int32` series narrowed in one pass, Inform's local values |
 //! | `lab` | `entrobot.lab` | `learn`, `evaluate`, `reproduce` as JSON documents |
 
+mod compat;
 mod config;
 mod env;
 mod info;
@@ -28,6 +30,7 @@ fn value_error(e: impl std::fmt::Display) -> PyErr {
 
 #[pymodule]
 fn _entrobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    compat::register(m)?;
     config::register(m)?;
     env::register(m)?;
     info::register(m)?;

@@ -1,5 +1,7 @@
 """What the PyInform modules share: Inform's argument checks (the codes Inform 1.0.1 sets, in
-its order); local values come from :mod:`entrobot._local`."""
+its order) and the data path to the Rust core: :func:`scan` reads PyInform's ``int32`` series
+once (smallest and largest state, and the symbols as the ``uint8``/``uint32`` array the core
+reads); local values come from the core with Inform's own formulas (``pi_local_*``)."""
 
 from __future__ import annotations
 
@@ -7,20 +9,17 @@ from ctypes import c_ulong
 
 import numpy as np
 
-from ..._local import combine, local_cmi, local_entropy, local_mi, symbols, windows
+from ... import _entrobot
 from .error import EBASE, EKLONG, EKZERO, ENEGSTATE, ENOINITS, ESHORTSERIES, InformError
 
 __all__ = [
     "check_history",
     "check_negative",
-    "combine",
-    "local_cmi",
-    "local_entropy",
-    "local_mi",
+    "common",
+    "extent",
     "runs",
-    "symbols",
+    "scan",
     "ulong",
-    "windows",
 ]
 
 
@@ -34,8 +33,33 @@ def runs(xs: np.ndarray) -> tuple[int, int]:
     return (1, xs.shape[0]) if xs.ndim == 1 else xs.shape
 
 
-def check_history(xs: np.ndarray, n: int, m: int, b: int, k: int) -> None:
-    """Inform's checks of block entropy, active information and entropy rate."""
+def scan(xs: np.ndarray) -> tuple[int, int, np.ndarray | None]:
+    """``(min, max, symbols)`` of a C-contiguous ``int32`` array in one pass; ``symbols`` is
+    flat (reshape it), ``None`` when a state is negative. An empty array raises numpy's
+    ``ValueError``, as PyInform's ``np.amax`` does."""
+    if xs.size == 0:
+        np.amax(xs)
+    return _entrobot.pi_narrow(xs)
+
+
+def extent(xs: np.ndarray) -> tuple[int, int, None]:
+    """``(min, max, None)``: :func:`scan` without the symbols (the ``pi_*`` functions read
+    the ``int32`` array itself)."""
+    if xs.size == 0:
+        np.amax(xs)
+    lo, hi = _entrobot.pi_range(xs)
+    return lo, hi, None
+
+
+def common(*arrays: np.ndarray) -> list[np.ndarray]:
+    """The symbol arrays in one dtype (the widest)."""
+    dtype = np.result_type(*arrays)
+    return [a if a.dtype == dtype else a.astype(dtype) for a in arrays]
+
+
+def check_history(lo: int, n: int, m: int, b: int, k: int) -> None:
+    """Inform's checks of block entropy, active information and entropy rate (``lo``: the
+    smallest state)."""
     if n < 1:
         raise InformError(ENOINITS)
     if m < 2:
@@ -47,11 +71,10 @@ def check_history(xs: np.ndarray, n: int, m: int, b: int, k: int) -> None:
     if m <= k:
         raise InformError(EKLONG)
     # The base is one more than the largest state, so no state can exceed it (EBADSTATE).
-    if xs.size and int(xs.min()) < 0:
+    check_negative(lo)
+
+
+def check_negative(*lows: int) -> None:
+    """``ENEGSTATE`` if any smallest state is negative."""
+    if any(lo < 0 for lo in lows):
         raise InformError(ENEGSTATE)
-
-
-def check_negative(*arrays: np.ndarray) -> None:
-    for a in arrays:
-        if a.size and int(a.min()) < 0:
-            raise InformError(ENEGSTATE)

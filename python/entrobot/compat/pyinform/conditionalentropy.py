@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, combine, local_entropy, symbols
+from ._core import check_negative, extent
 
 
 def conditional_entropy(xs, ys, local=False):
@@ -20,12 +20,11 @@ def conditional_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    bx, by = max(2, np.amax(us) + 1), max(2, np.amax(vs) + 1)  # ValueError if empty
-    check_negative(us, vs)
-    u, v = us.reshape(-1), vs.reshape(-1)
-    if local is True:
-        # h(y | x) = h(x, y) − h(x)
-        return (local_entropy(combine([u, v])) - local_entropy(u)).reshape(us.shape)
-    a, b = symbols(v, int(max(bx, by)) - 1), symbols(u, int(max(bx, by)) - 1)
-    dtype = np.promote_types(a.dtype, b.dtype)
-    return _entrobot.conditional_entropy(a.astype(dtype), b.astype(dtype))
+    lx, hx, _ = extent(us)  # ValueError if empty
+    ly, hy, _ = extent(vs)
+    check_negative(lx, ly)
+    # Inform's log2(count(x) / count(x, y)) at each step (one base for the joint code), or
+    # their mean.
+    b = max(2, hx + 1, hy + 1)
+    ce = _entrobot.pi_conditional_entropy(us, vs, us.size, b, local is True)
+    return ce.reshape(us.shape) if local is True else ce

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, local_mi, symbols
+from ._core import check_negative, common, extent, scan
 
 
 def mutual_info(xs, ys, local=False):
@@ -19,11 +19,13 @@ def mutual_info(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    bx, by = max(2, np.amax(us) + 1), max(2, np.amax(vs) + 1)  # ValueError if empty
-    check_negative(us, vs)
-    u, v = us.reshape(-1), vs.reshape(-1)
+    read = extent if local is True else scan
+    lx, hx, a = read(us)  # ValueError if empty
+    ly, hy, c = read(vs)
+    check_negative(lx, ly)
     if local is True:
-        return local_mi(u, v).reshape(us.shape)
-    a, b = symbols(u, int(max(bx, by)) - 1), symbols(v, int(max(bx, by)) - 1)
-    dtype = np.promote_types(a.dtype, b.dtype)
-    return _entrobot.mutual_info(a.astype(dtype), b.astype(dtype))
+        # One base for the joint code: the values are those of Inform's bx, by.
+        b = max(2, hx + 1, hy + 1)
+        return _entrobot.pi_local_mutual_info(us, vs, us.size, b).reshape(us.shape)
+    a, c = common(a, c)
+    return _entrobot.mutual_info(a.reshape(1, -1), c.reshape(1, -1))

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, symbols
+from ._core import check_negative, extent
 
 
 def relative_entropy(xs, ys, local=False):
@@ -22,11 +22,8 @@ def relative_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    b = max(2, np.amax(us) + 1, np.amax(vs) + 1)
-    check_negative(us, vs)
-    a, c = symbols(us.reshape(-1), int(b) - 1), symbols(vs.reshape(-1), int(b) - 1)
-    dtype = np.promote_types(a.dtype, c.dtype)
-    a, c = a.astype(dtype), c.astype(dtype)
-    if local is True:
-        return np.asarray(_entrobot.local_relative_entropy(a, c, int(b)), dtype=np.float64)
-    return _entrobot.relative_entropy(a, c, int(b))
+    lx, hx, _ = extent(us)  # ValueError if empty
+    ly, hy, _ = extent(vs)
+    b = max(2, hx + 1, hy + 1)
+    check_negative(lx, ly)
+    return _entrobot.pi_relative_entropy(us, vs, b, local is True)

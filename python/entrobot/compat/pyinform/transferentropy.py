@@ -6,17 +6,15 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import combine, local_cmi, runs, symbols, ulong, windows
-from .error import EKLONG, EKZERO, ENEGSTATE, ENOINITS, ESHORTSERIES, InformError
+from ._core import check_negative, common, extent, runs, scan, ulong
+from .error import EKLONG, EKZERO, ENOINITS, ESHORTSERIES, InformError
 
 _SHAPE = "condition has a shape that's inconsistent with the source and target"
 
 
-def _conditions(cs, xs):
-    """The background series as a list of arrays shaped like the target."""
-    if cs.ndim == 1 or (cs.ndim == 2 and xs.ndim == 2):
-        return [cs.reshape(xs.shape)]
-    return [cs[u] for u in range(cs.shape[0])]
+def _count(cs, xs):
+    """How many background series ``cs`` holds (PyInform's ``z``)."""
+    return 1 if cs.ndim == 1 or (cs.ndim == 2 and xs.ndim == 2) else cs.shape[0]
 
 
 def transfer_entropy(source, target, k, condition=None, local=False):
@@ -47,10 +45,13 @@ def transfer_entropy(source, target, k, condition=None, local=False):
         raise ValueError(_SHAPE)
     elif cs.ndim > 3:
         raise ValueError("condition has too great a dimension; must be 3 or less")
-    if cs is None:
-        b = max(2, max(np.amax(xs), np.amax(ys)) + 1)
-    else:
-        b = max(2, max(np.amax(xs), np.amax(ys), np.amax(cs)) + 1)
+    # PyInform's b from the largest state of every series (numpy's ValueError if one is empty).
+    # The Rust core reads uint8 symbols (scan); the pi_* functions read the int32 arrays.
+    read = scan if cs is None and local is not True else extent
+    lx, hx, dst = read(xs)
+    ly, hy, src = read(ys)
+    lc, hc, _ = extent(cs) if cs is not None else (0, 0, None)
+    b = max(2, hx + 1, hy + 1, hc + 1)
     n, m = runs(xs)
     k = ulong(k)
     # Inform's checks, in its order (the base covers every state, so EBADSTATE cannot occur).
@@ -62,26 +63,13 @@ def transfer_entropy(source, target, k, condition=None, local=False):
         raise InformError(EKLONG)
     if k == 0:
         raise InformError(EKZERO)
-    for a in (ys, xs) if cs is None else (ys, xs, cs):
-        if a.size and int(a.min()) < 0:
-            raise InformError(ENEGSTATE)
+    check_negative(ly, lx, lc)
 
-    # One base for every series (PyInform's b), so one dtype and no extra passes.
-    src, dst = symbols(ys, int(b) - 1), symbols(xs, int(b) - 1)
-    dtype = src.dtype
-    if cs is None:
-        if local is True:
-            te = _entrobot.local_transfer_entropy(src, dst, k)
-            return np.asarray(te, dtype=np.float64).reshape(n, m - k)
-        return _entrobot.transfer_entropy(src, dst, k)
-    # The background states at one time step, as one variable.
-    conds = _conditions(cs, xs)
-    back = conds[0].reshape(n, m) if len(conds) == 1 else combine([c.reshape(n, m) for c in conds])
-    if local is True:
-        past = windows(dst[:, :-1], k)  # the target's k states before each predicted one
-        return local_cmi(src[:, k - 1 : m - 1], dst[:, k:], combine([past, back[:, k - 1 : m - 1]]))
-    cond = symbols(back, int(b) - 1) if len(conds) == 1 else symbols(back)
-    dtype = np.promote_types(dtype, cond.dtype)
-    return _entrobot.conditional_transfer_entropy(
-        src.astype(dtype), dst.astype(dtype), cond.astype(dtype), k
-    )
+    if cs is None and local is not True:
+        src, dst = common(src, dst)
+        return _entrobot.transfer_entropy(src.reshape(n, m), dst.reshape(n, m), k)
+    # Each background series, flat (PyInform's z of them).
+    conds = [] if cs is None else list(cs.reshape(_count(cs, xs), n * m))
+    # Inform's local values, or (with a condition) their mean.
+    te = _entrobot.pi_transfer_entropy(ys, xs, conds, n, m, b, k, local is True)
+    return te.reshape(n, m - k) if local is True else te

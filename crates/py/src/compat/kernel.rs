@@ -1,0 +1,315 @@
+//! The counting kernels of the PyInform layer: PyInform's `int32` series narrowed or scanned
+//! in one pass, and the joint states of windows counted and evaluated (Inform's local values).
+
+use std::collections::HashMap;
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+
+/// `out = s as u8` (truncating), returning `(min, max)` of `s`.
+#[inline(always)]
+fn narrow_body(s: &[i32], out: &mut [u8]) -> (i32, i32) {
+    let (mut lo, mut hi) = ([i32::MAX; 8], [i32::MIN; 8]);
+    let whole = s.len() / 8 * 8;
+    let (head_s, rest_s) = s.split_at(whole);
+    let (head_o, rest_o) = out.split_at_mut(whole);
+    for (x, o) in head_s.chunks_exact(8).zip(head_o.chunks_exact_mut(8)) {
+        for j in 0..8 {
+            o[j] = x[j] as u8;
+            lo[j] = lo[j].min(x[j]);
+            hi[j] = hi[j].max(x[j]);
+        }
+    }
+    for (o, &x) in rest_o.iter_mut().zip(rest_s) {
+        *o = x as u8;
+        lo[0] = lo[0].min(x);
+        hi[0] = hi[0].max(x);
+    }
+    (
+        lo.iter().copied().fold(i32::MAX, i32::min),
+        hi.iter().copied().fold(i32::MIN, i32::max),
+    )
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn narrow_avx2(s: &[i32], out: &mut [u8]) -> (i32, i32) {
+    narrow_body(s, out)
+}
+
+pub(super) fn narrow(s: &[i32], out: &mut [u8]) -> (i32, i32) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU supports AVX2, checked just above.
+        return unsafe { narrow_avx2(s, out) };
+    }
+    narrow_body(s, out)
+}
+
+/// A symbol as a digit of a joint code.
+pub(super) trait Sym: Copy {
+    fn code(self) -> u32;
+}
+
+impl Sym for i32 {
+    #[inline(always)]
+    fn code(self) -> u32 {
+        self as u32
+    }
+}
+
+/// One digit of a window's joint state: the symbol at `t + offset` of variable `var`, for the
+/// window starting at `t`; the first digit is the most significant.
+#[derive(Clone, Copy)]
+pub(super) struct Digit {
+    pub(super) var: usize,
+    pub(super) offset: usize,
+}
+
+/// The windows of length `span` of `n` runs of `m` symbols (of every variable), their joint
+/// states made of `digits` in base `b`, and the marginal states (`groups` of digit indices)
+/// whose counts the local value needs.
+pub(super) struct Layout<'a> {
+    pub(super) n: usize,
+    pub(super) m: usize,
+    pub(super) span: usize,
+    pub(super) b: u64,
+    pub(super) digits: &'a [Digit],
+    pub(super) groups: &'a [&'a [usize]],
+}
+
+/// Dense tables up to this many joint states, or up to [`DENSE_MAX`] and four per window.
+const DENSE: u64 = 1 << 20;
+const DENSE_MAX: u64 = 1 << 22;
+const _: () = assert!(DENSE_MAX <= 1 << 32); // dense codes are u32
+
+/// The local value of every window: `f(counts, N)` of its joint state, where `counts[0]` is the
+/// count of the joint state, `counts[1 + g]` that of its marginal state of group `g`, and `N`
+/// the number of windows (all as Inform's `double`s).
+///
+/// With `global`, instead the one value `Σ count · f / N` over the joint states in the order of
+/// their codes (Inform's global sums, in Inform's order when the table is dense).
+pub(super) fn local_values<S: Sym>(
+    vars: &[&[S]],
+    l: &Layout<'_>,
+    global: bool,
+    f: impl Fn(&[f64], f64) -> f64,
+) -> PyResult<Vec<f64>> {
+    let too_large = || PyValueError::new_err("the joint state space is too large");
+    let nd = l.digits.len() as u32;
+    let space = l.b.checked_pow(nd).ok_or_else(too_large)?;
+    let per_run = (l.m + 1).saturating_sub(l.span);
+    let total = l.n * per_run;
+    let code = |r: usize, t: usize| -> u64 {
+        let base = r * l.m + t;
+        l.digits.iter().fold(0u64, |c, d| {
+            c * l.b + vars[d.var][base + d.offset].code() as u64
+        })
+    };
+    // The distinct joint states (dense: every state of the space), each window's index among
+    // them, and their counts.
+    let dense = space <= DENSE || (space <= DENSE_MAX && space <= 4 * total as u64);
+    let mut counts: Vec<u32>;
+    let mut ids: Vec<u32> = Vec::new();
+    let mut states: Vec<u64> = Vec::new();
+    if dense {
+        counts = vec![0; space as usize];
+        dense_pass(vars, l, per_run, Pass::Count(&mut counts));
+    } else {
+        let mut index: HashMap<u64, u32> = HashMap::new();
+        counts = Vec::new();
+        ids.reserve(total);
+        for r in 0..l.n {
+            for t in 0..per_run {
+                let c = code(r, t);
+                let id = *index.entry(c).or_insert_with(|| {
+                    states.push(c);
+                    counts.push(0);
+                    (states.len() - 1) as u32
+                });
+                counts[id as usize] += 1;
+                ids.push(id);
+            }
+        }
+    }
+    let state_of = |i: usize| if dense { i as u64 } else { states[i] };
+    // Digits of a joint state, most significant first, and the code of a group of them.
+    let mut digits = vec![0u64; nd as usize];
+    let decode = |mut c: u64, digits: &mut [u64]| {
+        for d in digits.iter_mut().rev() {
+            *d = c % l.b;
+            c /= l.b;
+        }
+    };
+    let group_code = |g: &[usize], digits: &[u64]| g.iter().fold(0u64, |c, &i| c * l.b + digits[i]);
+    let mut marginals: Vec<HashMap<u64, u64>> = vec![HashMap::new(); l.groups.len()];
+    for (i, &c) in counts.iter().enumerate() {
+        if c == 0 {
+            continue;
+        }
+        decode(state_of(i), &mut digits);
+        for (g, table) in l.groups.iter().zip(&mut marginals) {
+            *table.entry(group_code(g, &digits)).or_insert(0) += u64::from(c);
+        }
+    }
+    let big_n = total as f64;
+    let mut args = vec![0f64; 1 + l.groups.len()];
+    let mut value = vec![0f64; counts.len()];
+    for (i, &c) in counts.iter().enumerate() {
+        if c == 0 {
+            continue;
+        }
+        decode(state_of(i), &mut digits);
+        args[0] = f64::from(c);
+        for (j, (g, table)) in l.groups.iter().zip(&marginals).enumerate() {
+            args[1 + j] = table[&group_code(g, &digits)] as f64;
+        }
+        value[i] = f(&args, big_n);
+    }
+    if global {
+        let sum = counts
+            .iter()
+            .zip(&value)
+            .filter(|(c, _)| **c != 0)
+            .fold(0.0, |acc, (&c, &v)| acc + f64::from(c) * v);
+        return Ok(vec![sum / big_n]);
+    }
+    if dense {
+        let mut out = Vec::with_capacity(total);
+        dense_pass(vars, l, per_run, Pass::Gather(&value, &mut out));
+        return Ok(out);
+    }
+    Ok(ids.iter().map(|&i| value[i as usize]).collect())
+}
+
+/// What a dense pass over the windows does with their joint codes.
+pub(super) enum Pass<'a> {
+    /// Count them.
+    Count(&'a mut [u32]),
+    /// Append the value of each (indexed by code).
+    Gather(&'a [f64], &'a mut Vec<f64>),
+}
+
+/// Windows per chunk: their codes stay in L1 while they are built and used.
+const CHUNK: usize = 2048;
+
+/// The joint codes of the windows of run `r` starting at `t .. t + out.len()`, digit by digit
+/// (vectorised multiply-adds).
+#[inline(always)]
+fn chunk_codes<S: Sym>(vars: &[&[S]], l: &Layout<'_>, r: usize, t: usize, out: &mut [u32]) {
+    let b = l.b as u32;
+    out.fill(0);
+    for d in l.digits {
+        let start = r * l.m + t + d.offset;
+        let src = &vars[d.var][start..start + out.len()];
+        for (c, &x) in out.iter_mut().zip(src) {
+            *c = c.wrapping_mul(b).wrapping_add(x.code());
+        }
+    }
+}
+
+#[inline(always)]
+fn dense_pass_body<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, mut pass: Pass<'_>) {
+    let mut buf = [0u32; CHUNK];
+    // Small tables: four interleaved copies, so that runs of one state do not wait on the
+    // previous increment.
+    let copies = match &pass {
+        Pass::Count(c) if c.len() <= 1 << 14 => 4,
+        _ => 1,
+    };
+    let mut spare: Vec<Vec<u32>> = match &pass {
+        Pass::Count(c) if copies > 1 => vec![vec![0; c.len()]; copies - 1],
+        _ => Vec::new(),
+    };
+    for r in 0..l.n {
+        let mut t = 0;
+        while t < per_run {
+            let len = CHUNK.min(per_run - t);
+            let codes = &mut buf[..len];
+            chunk_codes(vars, l, r, t, codes);
+            match &mut pass {
+                Pass::Count(counts) if copies > 1 => {
+                    let (c0, rest) = spare.split_at_mut(1);
+                    let (c1, c2) = rest.split_at_mut(1);
+                    let (c0, c1, c2) = (&mut c0[0], &mut c1[0], &mut c2[0]);
+                    let quads = codes.chunks_exact(4);
+                    let tail = quads.remainder();
+                    for q in quads {
+                        counts[q[0] as usize] += 1;
+                        c0[q[1] as usize] += 1;
+                        c1[q[2] as usize] += 1;
+                        c2[q[3] as usize] += 1;
+                    }
+                    for &c in tail {
+                        counts[c as usize] += 1;
+                    }
+                }
+                Pass::Count(counts) => {
+                    for &c in codes.iter() {
+                        counts[c as usize] += 1;
+                    }
+                }
+                Pass::Gather(value, out) => out.extend(codes.iter().map(|&c| value[c as usize])),
+            }
+            t += len;
+        }
+    }
+    if let Pass::Count(counts) = pass {
+        for s in &spare {
+            for (c, &x) in counts.iter_mut().zip(s) {
+                *c += x;
+            }
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn dense_pass_avx2<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, pass: Pass<'_>) {
+    dense_pass_body(vars, l, per_run, pass)
+}
+
+/// One pass over every window with dense (`u32`) joint codes.
+pub(super) fn dense_pass<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, pass: Pass<'_>) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU supports AVX2, checked just above.
+        return unsafe { dense_pass_avx2(vars, l, per_run, pass) };
+    }
+    dense_pass_body(vars, l, per_run, pass)
+}
+
+#[inline(always)]
+fn range_body(s: &[i32]) -> (i32, i32) {
+    let (mut lo, mut hi) = ([i32::MAX; 8], [i32::MIN; 8]);
+    let whole = s.len() / 8 * 8;
+    for x in s[..whole].chunks_exact(8) {
+        for j in 0..8 {
+            lo[j] = lo[j].min(x[j]);
+            hi[j] = hi[j].max(x[j]);
+        }
+    }
+    for &x in &s[whole..] {
+        lo[0] = lo[0].min(x);
+        hi[0] = hi[0].max(x);
+    }
+    (
+        lo.iter().copied().fold(i32::MAX, i32::min),
+        hi.iter().copied().fold(i32::MIN, i32::max),
+    )
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn range_avx2(s: &[i32]) -> (i32, i32) {
+    range_body(s)
+}
+
+pub(super) fn range(s: &[i32]) -> (i32, i32) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU supports AVX2, checked just above.
+        return unsafe { range_avx2(s) };
+    }
+    range_body(s)
+}

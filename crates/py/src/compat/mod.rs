@@ -1,0 +1,381 @@
+//! Backs `entrobot.compat.pyinform`: the data path of the PyInform layer, on PyInform's own
+//! `int32` arrays (no conversion in Python).
+//!
+//! - [`pi_narrow`]: one pass giving the smallest and largest state and the symbols as `uint8`
+//!   (or `uint32`), the arrays the measures of `entrobot-info` read; [`pi_range`] the two
+//!   states only.
+//! - `pi_local_*`, [`pi_conditional_entropy`], [`pi_transfer_entropy`],
+//!   [`pi_relative_entropy`]: Inform 1.0.1's formulas, operation for operation (so the same
+//!   bits, including the sign of zero: Inform's local block entropy `−log2(s/N)` of a certain
+//!   window is `−0.0`), as numpy arrays built here. Every local value of these measures is a
+//!   function of the window's joint state, so each distinct joint state is evaluated once and
+//!   the windows gather their value ([`kernel`]).
+//!
+//! The callers (the Python modules) have made Inform's checks first: every state is in `0..b`.
+
+use numpy::{PyArray1, PyReadonlyArrayDyn};
+use pyo3::exceptions::{PyTypeError, PyValueError};
+use pyo3::prelude::*;
+
+mod kernel;
+
+use kernel::{Digit, Layout, Pass, dense_pass, local_values, narrow, range};
+
+/// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
+/// state is in `0..=255`, else `uint32`; `None` when a state is negative. An empty array gives
+/// `(0, 0, empty uint8)`.
+#[pyfunction]
+fn pi_narrow<'py>(
+    py: Python<'py>,
+    a: PyReadonlyArrayDyn<'py, i32>,
+) -> PyResult<(i64, i64, Option<Bound<'py, PyAny>>)> {
+    let s = a
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
+    let mut out = vec![0u8; s.len()];
+    let (lo, hi) = narrow(s, &mut out);
+    if s.is_empty() {
+        return Ok((0, 0, Some(PyArray1::from_vec(py, out).into_any())));
+    }
+    if lo < 0 {
+        return Ok((lo.into(), hi.into(), None));
+    }
+    if hi > 255 {
+        let wide: Vec<u32> = s.iter().map(|&v| v as u32).collect();
+        return Ok((
+            lo.into(),
+            hi.into(),
+            Some(PyArray1::from_vec(py, wide).into_any()),
+        ));
+    }
+    Ok((
+        lo.into(),
+        hi.into(),
+        Some(PyArray1::from_vec(py, out).into_any()),
+    ))
+}
+
+/// The local values of every window, as a numpy array.
+fn locals<'py>(
+    py: Python<'py>,
+    arrays: &[Bound<'py, PyAny>],
+    l: &Layout<'_>,
+    f: impl Fn(&[f64], f64) -> f64,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    Ok(PyArray1::from_vec(py, values(arrays, l, false, f)?))
+}
+
+/// The local values as a numpy array, or (`local = false`) their mean as a float.
+fn local_or_global<'py>(
+    py: Python<'py>,
+    arrays: &[Bound<'py, PyAny>],
+    l: &Layout<'_>,
+    local: bool,
+    f: impl Fn(&[f64], f64) -> f64,
+) -> PyResult<Bound<'py, PyAny>> {
+    let v = values(arrays, l, !local, f)?;
+    Ok(if local {
+        PyArray1::from_vec(py, v).into_any()
+    } else {
+        v[0].into_pyobject(py)?.into_any()
+    })
+}
+
+/// [`local_values`] over PyInform's `int32` arrays (flat, `n · m` symbols each, every state
+/// in `0..b`: the caller has checked).
+fn values<'py>(
+    arrays: &[Bound<'py, PyAny>],
+    l: &Layout<'_>,
+    global: bool,
+    f: impl Fn(&[f64], f64) -> f64,
+) -> PyResult<Vec<f64>> {
+    let need = l.n * l.m;
+    let held: Vec<PyReadonlyArrayDyn<'py, i32>> = arrays
+        .iter()
+        .map(|a| a.extract())
+        .collect::<Result<_, _>>()
+        .map_err(|_| PyTypeError::new_err("expected int32 numpy arrays"))?;
+    let mut s: Vec<&[i32]> = Vec::with_capacity(held.len());
+    for a in &held {
+        let x = a
+            .as_slice()
+            .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
+        if x.len() != need {
+            return Err(PyValueError::new_err(format!(
+                "a series has {} symbols, expected {} runs of {}",
+                x.len(),
+                l.n,
+                l.m
+            )));
+        }
+        s.push(x);
+    }
+    local_values(&s, l, global, f)
+}
+
+/// `k` consecutive digits of variable `var` from `offset`.
+fn run_of(var: usize, offset: usize, k: usize) -> impl Iterator<Item = Digit> {
+    (offset..offset + k).map(move |o| Digit { var, offset: o })
+}
+
+/// Inform's `inform_local_block_entropy`: `−log2(s/N)`.
+#[pyfunction]
+fn pi_local_block_entropy<'py>(
+    py: Python<'py>,
+    x: Bound<'py, PyAny>,
+    n: usize,
+    m: usize,
+    b: u64,
+    k: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let digits: Vec<Digit> = run_of(0, 0, k).collect();
+    let l = Layout {
+        n,
+        m,
+        span: k,
+        b,
+        digits: &digits,
+        groups: &[],
+    };
+    locals(py, &[x], &l, |c, big_n| -(c[0] / big_n).log2())
+}
+
+/// Inform's `inform_local_active_info`: `log2((r·N)/(s·t))`, `r` the count of the window,
+/// `s` of its history, `t` of its next state.
+#[pyfunction]
+fn pi_local_active_info<'py>(
+    py: Python<'py>,
+    x: Bound<'py, PyAny>,
+    n: usize,
+    m: usize,
+    b: u64,
+    k: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let digits: Vec<Digit> = run_of(0, 0, k + 1).collect();
+    let history: Vec<usize> = (0..k).collect();
+    let groups: [&[usize]; 2] = [&history, &[k]];
+    let l = Layout {
+        n,
+        m,
+        span: k + 1,
+        b,
+        digits: &digits,
+        groups: &groups,
+    };
+    locals(py, &[x], &l, |c, big_n| {
+        ((c[0] * big_n) / (c[1] * c[2])).log2()
+    })
+}
+
+/// Inform's `inform_local_entropy_rate`: `log2(h/s)`, `h` the count of the history, `s` of the
+/// window.
+#[pyfunction]
+fn pi_local_entropy_rate<'py>(
+    py: Python<'py>,
+    x: Bound<'py, PyAny>,
+    n: usize,
+    m: usize,
+    b: u64,
+    k: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let digits: Vec<Digit> = run_of(0, 0, k + 1).collect();
+    let history: Vec<usize> = (0..k).collect();
+    let groups: [&[usize]; 1] = [&history];
+    let l = Layout {
+        n,
+        m,
+        span: k + 1,
+        b,
+        digits: &digits,
+        groups: &groups,
+    };
+    locals(py, &[x], &l, |c, _| (c[1] / c[0]).log2())
+}
+
+/// Inform's `inform_local_mutual_info` of two series: `log2((j·norm)/m)`, `norm = N·N/N`,
+/// `m` the product of the marginal counts.
+#[pyfunction]
+fn pi_local_mutual_info<'py>(
+    py: Python<'py>,
+    x: Bound<'py, PyAny>,
+    y: Bound<'py, PyAny>,
+    size: usize,
+    b: u64,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let digits = [Digit { var: 0, offset: 0 }, Digit { var: 1, offset: 0 }];
+    let groups: [&[usize]; 2] = [&[0], &[1]];
+    let l = Layout {
+        n: 1,
+        m: size,
+        span: 1,
+        b,
+        digits: &digits,
+        groups: &groups,
+    };
+    locals(py, &[x, y], &l, |c, big_n| {
+        let norm = ((1.0 * big_n) * big_n) / big_n;
+        let m = (1.0 * c[1]) * c[2];
+        ((c[0] * norm) / m).log2()
+    })
+}
+
+/// Inform's `inform_local_conditional_entropy(xs, ys)` (`h(ys | xs)`): `log2(m/s)`, `m` the
+/// count of `x`, `s` of `(x, y)`; with `local = False` their mean (a float).
+#[pyfunction]
+fn pi_conditional_entropy<'py>(
+    py: Python<'py>,
+    x: Bound<'py, PyAny>,
+    y: Bound<'py, PyAny>,
+    size: usize,
+    b: u64,
+    local: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let digits = [Digit { var: 0, offset: 0 }, Digit { var: 1, offset: 0 }];
+    let groups: [&[usize]; 1] = [&[0]];
+    let l = Layout {
+        n: 1,
+        m: size,
+        span: 1,
+        b,
+        digits: &digits,
+        groups: &groups,
+    };
+    local_or_global(py, &[x, y], &l, local, |c, _| (c[1] / c[0]).log2())
+}
+
+/// Inform's `inform_local_transfer_entropy` `source → target` with history `k` and any
+/// number of background series (each `n × m`, taken one step back): `log2((s·v)/(t·u))`, `s`
+/// the count of (history, next, source), `v` of the history (background and target), `t` of
+/// (history, source), `u` of (history, next). With `local = False`, Inform's global value
+/// `Σ s·log2((s·v)/(t·u)) / N` instead (a float).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn pi_transfer_entropy<'py>(
+    py: Python<'py>,
+    source: Bound<'py, PyAny>,
+    target: Bound<'py, PyAny>,
+    background: Vec<Bound<'py, PyAny>>,
+    n: usize,
+    m: usize,
+    b: u64,
+    k: usize,
+    local: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    if k == 0 {
+        return Err(PyValueError::new_err(
+            "k = 0: the history must be at least 1",
+        ));
+    }
+    let nb = background.len();
+    // Digits: background at t + k − 1, the target's k past states, its next state, the source.
+    let mut digits: Vec<Digit> = (0..nb)
+        .map(|u| Digit {
+            var: 2 + u,
+            offset: k - 1,
+        })
+        .collect();
+    digits.extend(run_of(1, 0, k + 1));
+    digits.push(Digit {
+        var: 0,
+        offset: k - 1,
+    });
+    let history: Vec<usize> = (0..nb + k).collect();
+    let source_g: Vec<usize> = history.iter().copied().chain([nb + k + 1]).collect();
+    let predicate: Vec<usize> = (0..nb + k + 1).collect();
+    let groups: [&[usize]; 3] = [&history, &source_g, &predicate];
+    let l = Layout {
+        n,
+        m,
+        span: k + 1,
+        b,
+        digits: &digits,
+        groups: &groups,
+    };
+    let mut arrays = vec![source, target];
+    arrays.extend(background);
+    local_or_global(py, &arrays, &l, local, |c, _| {
+        ((c[0] * c[1]) / (c[2] * c[3])).log2()
+    })
+}
+
+/// The smallest and largest state of an `int32` array (`(0, 0)` when empty), in one pass.
+#[pyfunction]
+fn pi_range(a: PyReadonlyArrayDyn<'_, i32>) -> PyResult<(i64, i64)> {
+    let s = a
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
+    if s.is_empty() {
+        return Ok((0, 0));
+    }
+    let (lo, hi) = range(s);
+    Ok((lo.into(), hi.into()))
+}
+
+/// Inform's relative entropy of the state distributions of two `int32` series (every state in
+/// `0..b`, checked by the caller): `Σ u·log2(u/v)` over the states (NaN if `ys` never takes a
+/// state `xs` takes), or with `local`, `log2(p/q)` of the counts of every state `0..b`.
+#[pyfunction]
+fn pi_relative_entropy<'py>(
+    py: Python<'py>,
+    x: Bound<'py, PyAny>,
+    y: Bound<'py, PyAny>,
+    b: u64,
+    local: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let hist = |a: &Bound<'py, PyAny>| -> PyResult<(Vec<u32>, usize)> {
+        let digits = [Digit { var: 0, offset: 0 }];
+        let held: PyReadonlyArrayDyn<'py, i32> = a
+            .extract()
+            .map_err(|_| PyTypeError::new_err("expected int32 numpy arrays"))?;
+        let s = held
+            .as_slice()
+            .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
+        let l = Layout {
+            n: 1,
+            m: s.len(),
+            span: 1,
+            b,
+            digits: &digits,
+            groups: &[],
+        };
+        let mut counts = vec![0u32; b as usize];
+        dense_pass(&[s], &l, s.len(), Pass::Count(&mut counts));
+        Ok((counts, s.len()))
+    };
+    let ((p, np), (q, nq)) = (hist(&x)?, hist(&y)?);
+    if local {
+        let v: Vec<f64> = p
+            .iter()
+            .zip(&q)
+            .map(|(&p, &q)| (f64::from(p) / f64::from(q)).log2())
+            .collect();
+        return Ok(PyArray1::from_vec(py, v).into_any());
+    }
+    let mut re = 0.0;
+    if np == 0 || nq == 0 {
+        re = f64::NAN;
+    }
+    for (&u, &v) in p.iter().zip(&q) {
+        if u != 0 && v != 0 {
+            let (u, v) = (f64::from(u) / np as f64, f64::from(v) / nq as f64);
+            re += u * (u / v).log2();
+        } else if u != 0 {
+            re = f64::NAN;
+            break;
+        }
+    }
+    Ok(re.into_pyobject(py)?.into_any())
+}
+
+pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_function(wrap_pyfunction!(pi_narrow, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_local_block_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_local_active_info, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_local_entropy_rate, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_local_mutual_info, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_conditional_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_range, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_relative_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_transfer_entropy, m)?)?;
+    Ok(())
+}
