@@ -13,6 +13,23 @@ Conditional measures name the condition by keyword: ``conditional_entropy(x, giv
 ``transfer_entropy(source, target, k, given=c)`` conditions on ``c``. (PyInform's
 ``conditional_entropy(xs, ys)`` is ``H(ys | xs)``, condition first: to port PyInform code
 unchanged, use :mod:`entrobot.compat.pyinform`.)
+
+Where the native API differs from PyInform on edge cases (:mod:`entrobot.compat.pyinform`
+behaves exactly as PyInform on all of them):
+
+- A measure needs one window, not two: the block entropy of a series of exactly ``k``
+  symbols is ``0.0`` — ``block_entropy([1], 1)`` and ``block_entropy([0, 1], 2)`` — where
+  PyInform raises ``InformError`` ("timeseries is too short" for one symbol, "history length
+  is too long" for ``k`` of them). When no window fits, ``ValueError``. (The other measures'
+  windows are ``k + 1`` long, so their limits are PyInform's.)
+- A one-row 2-D array is an ensemble of one run, the same series as the 1-D array:
+  ``mutual_info([[0, 1, 0]], [0, 1, 0])`` is ``mutual_info([0, 1, 0], [0, 1, 0])`` (PyInform
+  raises ``ValueError``, "timeseries lengths do not match").
+- Values are never ``-0.0``: the local values of a constant series are ``+0.0`` (PyInform's
+  local block entropy gives ``-0.0``, Inform's ``−log2(1)``), and information values within
+  ``1e-13`` bits of zero are exactly ``0.0``.
+- Local values keep the input's rank: a 1-D series gives a 1-D array (PyInform's block
+  entropy, active information, entropy rate and transfer entropy give one row, ``(1, m − k)``).
 """
 
 from __future__ import annotations
