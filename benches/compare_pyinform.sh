@@ -12,8 +12,10 @@
 # a shared machine they are the steadier figure).
 #
 # A second table times, in one Python process on the same x and y, the measures PyInform has
-# beyond those five, through the Python package: PyInform's call against the same call to
-# entrobot.compat.pyinform (the package is installed into the venv with `pip install .`).
+# beyond those five, global and local, through the Python package: PyInform's call against the
+# same call to entrobot.compat.pyinform (the package is installed into the venv with `pip
+# install .`), interleaved run by run, medians (minima) and their ratio, the mean values of
+# both and whether the results agree (shapes, values to 1e-9).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 N="${1:-10000000}"
@@ -102,32 +104,45 @@ y = x.copy()
 y[1:] = numpy.minimum(x[1:], x[:-1])
 c = numpy.roll(x, 3)  # a background series for the conditional transfer entropy
 
-def timed(f):
-    out = f()  # warm-up
-    times = []
-    for _ in range(reps):
-        t = time.perf_counter()
-        out = f()
-        times.append((time.perf_counter() - t) * 1e3)
-    times.sort()
-    return times[len(times) // 2], times[0], out
-
 def value(v):
-    return float(numpy.mean(v)) if isinstance(v, numpy.ndarray) else float(v)
+    return float(numpy.nanmean(v)) if isinstance(v, numpy.ndarray) else float(v)
+
+def same(a, b):
+    """Whether the two results agree: equal shapes, values to 1e-9 (nan where nan)."""
+    a, b = numpy.asarray(a, dtype=float), numpy.asarray(b, dtype=float)
+    return a.shape == b.shape and bool(numpy.allclose(a, b, rtol=1e-9, atol=1e-12, equal_nan=True))
+
+cc = numpy.stack([c, numpy.roll(x, 5)])  # two background series
 
 figures = [
     ("entropy_rate_k3", lambda m: m.entropy_rate(x, 3)),
     ("cond_H_y|x", lambda m: m.conditional_entropy(x, y)),
     ("relative_H", lambda m: m.relative_entropy(x, y)),
     ("cond_TE_k1", lambda m: m.transfer_entropy(x, y, 1, condition=c)),
+    ("cond_TE_k1_2bg", lambda m: m.transfer_entropy(x, y, 1, condition=cc)),
+    ("local_H_k3", lambda m: m.block_entropy(x, 3, local=True)),
     ("local_AIS_k3", lambda m: m.active_info(x, 3, local=True)),
+    ("local_ER_k3", lambda m: m.entropy_rate(x, 3, local=True)),
+    ("local_MI", lambda m: m.mutual_info(x, y, local=True)),
+    ("local_cond_H", lambda m: m.conditional_entropy(x, y, local=True)),
+    ("local_rel_H", lambda m: m.relative_entropy(x, y, local=True)),
     ("local_TE_k1", lambda m: m.transfer_entropy(x, y, 1, local=True)),
+    ("local_cond_TE", lambda m: m.transfer_entropy(x, y, 1, condition=c, local=True)),
 ]
 print()
 print(f"Python calls, n = {len(x)}, medians (minima) of {reps} runs: PyInform 0.2.0 against entrobot.compat.pyinform")
-print(f"{'figure':<16} {'PyInform ms':>16} {'entrobot ms':>16} {'ratio':>7}  values (PyInform | entrobot)")
+print(f"{'figure':<16} {'PyInform ms':>16} {'entrobot ms':>16} {'ratio (of minima)':>17}  mean values (PyInform | entrobot)")
+# Interleaved (PyInform, entrobot, PyInform, …) so that a change of load hits both sides.
 for name, f in figures:
-    pm, pmin, pv = timed(lambda: f(p))
-    em, emin, ev = timed(lambda: f(e))
-    print(f"{name:<16} {pm:>8.1f} ({pmin:>6.1f}) {em:>8.1f} ({emin:>6.1f}) {pm / em:>6.1f}x  {value(pv):.12g} | {value(ev):.12g}")
+    pv, ev = f(p), f(e)  # warm-up
+    pt, et = [], []
+    for _ in range(reps):
+        for side, ts in ((p, pt), (e, et)):
+            t = time.perf_counter()
+            f(side)
+            ts.append((time.perf_counter() - t) * 1e3)
+    pt.sort(); et.sort()
+    pm, pmin, em, emin = pt[reps // 2], pt[0], et[reps // 2], et[0]
+    ok = "same" if same(pv, ev) else "DIFFERENT"
+    print(f"{name:<16} {pm:>8.1f} ({pmin:>6.1f}) {em:>8.1f} ({emin:>6.1f}) {pm / em:>6.1f}x ({pmin / emin:>4.1f}x)  {value(pv):.12g} | {value(ev):.12g}  {ok}")
 PY

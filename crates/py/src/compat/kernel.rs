@@ -6,44 +6,45 @@ use std::collections::HashMap;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-/// `out = s as u8` (truncating), returning `(min, max)` of `s`.
+/// `s as u8` (truncating) and `(min, max)` of `s`, in one pass (chunk by chunk: the copy
+/// fills memory that was never zeroed, the reductions read the chunk again from L1).
 #[inline(always)]
-fn narrow_body(s: &[i32], out: &mut [u8]) -> (i32, i32) {
+fn narrow_body(s: &[i32]) -> (Vec<u8>, i32, i32) {
+    let mut out: Vec<u8> = Vec::with_capacity(s.len());
     let (mut lo, mut hi) = ([i32::MAX; 8], [i32::MIN; 8]);
-    let whole = s.len() / 8 * 8;
-    let (head_s, rest_s) = s.split_at(whole);
-    let (head_o, rest_o) = out.split_at_mut(whole);
-    for (x, o) in head_s.chunks_exact(8).zip(head_o.chunks_exact_mut(8)) {
-        for j in 0..8 {
-            o[j] = x[j] as u8;
-            lo[j] = lo[j].min(x[j]);
-            hi[j] = hi[j].max(x[j]);
+    for xs in s.chunks(4096) {
+        out.extend(xs.iter().map(|&v| v as u8));
+        let whole = xs.len() / 8 * 8;
+        for x in xs[..whole].chunks_exact(8) {
+            for j in 0..8 {
+                lo[j] = lo[j].min(x[j]);
+                hi[j] = hi[j].max(x[j]);
+            }
+        }
+        for &x in &xs[whole..] {
+            lo[0] = lo[0].min(x);
+            hi[0] = hi[0].max(x);
         }
     }
-    for (o, &x) in rest_o.iter_mut().zip(rest_s) {
-        *o = x as u8;
-        lo[0] = lo[0].min(x);
-        hi[0] = hi[0].max(x);
-    }
-    (
-        lo.iter().copied().fold(i32::MAX, i32::min),
-        hi.iter().copied().fold(i32::MIN, i32::max),
-    )
+    let lo = lo.iter().copied().fold(i32::MAX, i32::min);
+    let hi = hi.iter().copied().fold(i32::MIN, i32::max);
+    (out, lo, hi)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn narrow_avx2(s: &[i32], out: &mut [u8]) -> (i32, i32) {
-    narrow_body(s, out)
+fn narrow_avx2(s: &[i32]) -> (Vec<u8>, i32, i32) {
+    narrow_body(s)
 }
 
-pub(super) fn narrow(s: &[i32], out: &mut [u8]) -> (i32, i32) {
+/// `s` as bytes (truncated) with its smallest and largest value.
+pub(super) fn narrow(s: &[i32]) -> (Vec<u8>, i32, i32) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         // SAFETY: the running CPU supports AVX2, checked just above.
-        return unsafe { narrow_avx2(s, out) };
+        return unsafe { narrow_avx2(s) };
     }
-    narrow_body(s, out)
+    narrow_body(s)
 }
 
 /// A symbol as a digit of a joint code.
@@ -55,6 +56,20 @@ impl Sym for i32 {
     #[inline(always)]
     fn code(self) -> u32 {
         self as u32
+    }
+}
+
+impl Sym for u32 {
+    #[inline(always)]
+    fn code(self) -> u32 {
+        self
+    }
+}
+
+impl Sym for u8 {
+    #[inline(always)]
+    fn code(self) -> u32 {
+        u32::from(self)
     }
 }
 
@@ -277,39 +292,4 @@ pub(super) fn dense_pass<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, 
         return unsafe { dense_pass_avx2(vars, l, per_run, pass) };
     }
     dense_pass_body(vars, l, per_run, pass)
-}
-
-#[inline(always)]
-fn range_body(s: &[i32]) -> (i32, i32) {
-    let (mut lo, mut hi) = ([i32::MAX; 8], [i32::MIN; 8]);
-    let whole = s.len() / 8 * 8;
-    for x in s[..whole].chunks_exact(8) {
-        for j in 0..8 {
-            lo[j] = lo[j].min(x[j]);
-            hi[j] = hi[j].max(x[j]);
-        }
-    }
-    for &x in &s[whole..] {
-        lo[0] = lo[0].min(x);
-        hi[0] = hi[0].max(x);
-    }
-    (
-        lo.iter().copied().fold(i32::MAX, i32::min),
-        hi.iter().copied().fold(i32::MIN, i32::max),
-    )
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-fn range_avx2(s: &[i32]) -> (i32, i32) {
-    range_body(s)
-}
-
-pub(super) fn range(s: &[i32]) -> (i32, i32) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the running CPU supports AVX2, checked just above.
-        return unsafe { range_avx2(s) };
-    }
-    range_body(s)
 }

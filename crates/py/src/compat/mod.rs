@@ -2,8 +2,7 @@
 //! `int32` arrays (no conversion in Python).
 //!
 //! - [`pi_narrow`]: one pass giving the smallest and largest state and the symbols as `uint8`
-//!   (or `uint32`), the arrays the measures of `entrobot-info` read; [`pi_range`] the two
-//!   states only.
+//!   (or `uint32`), the arrays the measures of `entrobot-info` and the functions below read.
 //! - `pi_local_*`, [`pi_conditional_entropy`], [`pi_transfer_entropy`],
 //!   [`pi_relative_entropy`]: Inform 1.0.1's formulas, operation for operation (so the same
 //!   bits, including the sign of zero: Inform's local block entropy `−log2(s/N)` of a certain
@@ -12,6 +11,7 @@
 //!   the windows gather their value ([`kernel`]).
 //!
 //! The callers (the Python modules) have made Inform's checks first: every state is in `0..b`.
+//! The `pi_*` functions take `uint8`, `uint32` or `int32` arrays, all of one dtype.
 
 use numpy::{PyArray1, PyReadonlyArrayDyn};
 use pyo3::exceptions::{PyTypeError, PyValueError};
@@ -19,7 +19,7 @@ use pyo3::prelude::*;
 
 mod kernel;
 
-use kernel::{Digit, Layout, Pass, dense_pass, local_values, narrow, range};
+use kernel::{Digit, Layout, Pass, dense_pass, local_values, narrow};
 
 /// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
 /// state is in `0..=255`, else `uint32`; `None` when a state is negative. An empty array gives
@@ -32,8 +32,7 @@ fn pi_narrow<'py>(
     let s = a
         .as_slice()
         .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
-    let mut out = vec![0u8; s.len()];
-    let (lo, hi) = narrow(s, &mut out);
+    let (out, lo, hi) = narrow(s);
     if s.is_empty() {
         return Ok((0, 0, Some(PyArray1::from_vec(py, out).into_any())));
     }
@@ -89,29 +88,72 @@ fn values<'py>(
     global: bool,
     f: impl Fn(&[f64], f64) -> f64,
 ) -> PyResult<Vec<f64>> {
-    let need = l.n * l.m;
-    let held: Vec<PyReadonlyArrayDyn<'py, i32>> = arrays
-        .iter()
-        .map(|a| a.extract())
-        .collect::<Result<_, _>>()
-        .map_err(|_| PyTypeError::new_err("expected int32 numpy arrays"))?;
-    let mut s: Vec<&[i32]> = Vec::with_capacity(held.len());
-    for a in &held {
-        let x = a
-            .as_slice()
-            .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
-        if x.len() != need {
-            return Err(PyValueError::new_err(format!(
-                "a series has {} symbols, expected {} runs of {}",
-                x.len(),
-                l.n,
-                l.m
-            )));
-        }
-        s.push(x);
-    }
-    local_values(&s, l, global, f)
+    with_slices!(arrays, Some(l.n * l.m), |s| local_values(&s, l, global, &f))
 }
+
+/// Arrays of one dtype, borrowed from Python.
+enum Held<'py> {
+    U8(Vec<PyReadonlyArrayDyn<'py, u8>>),
+    U32(Vec<PyReadonlyArrayDyn<'py, u32>>),
+    I32(Vec<PyReadonlyArrayDyn<'py, i32>>),
+}
+
+fn held<'py>(arrays: &[Bound<'py, PyAny>]) -> PyResult<Held<'py>> {
+    if let Ok(v) = arrays.iter().map(|a| a.extract()).collect() {
+        return Ok(Held::U8(v));
+    }
+    if let Ok(v) = arrays.iter().map(|a| a.extract()).collect() {
+        return Ok(Held::U32(v));
+    }
+    if let Ok(v) = arrays.iter().map(|a| a.extract()).collect() {
+        return Ok(Held::I32(v));
+    }
+    Err(PyTypeError::new_err(
+        "expected numpy arrays of one dtype: uint8, uint32 or int32",
+    ))
+}
+
+/// The arrays as flat slices, each of `need` symbols if given.
+fn slices<'a, T: numpy::Element>(
+    held: &'a [PyReadonlyArrayDyn<'_, T>],
+    need: Option<usize>,
+) -> PyResult<Vec<&'a [T]>> {
+    held.iter()
+        .map(|a| {
+            let x = a
+                .as_slice()
+                .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
+            match need {
+                Some(n) if x.len() != n => Err(PyValueError::new_err(format!(
+                    "a series has {} symbols, expected {n}",
+                    x.len()
+                ))),
+                _ => Ok(x),
+            }
+        })
+        .collect()
+}
+
+/// Runs `$body` with `$s` the arrays as slices of their own symbol type.
+macro_rules! with_slices {
+    ($arrays:expr, $need:expr, |$s:ident| $body:expr) => {
+        match held($arrays)? {
+            Held::U8(h) => {
+                let $s = slices(&h, $need)?;
+                $body
+            }
+            Held::U32(h) => {
+                let $s = slices(&h, $need)?;
+                $body
+            }
+            Held::I32(h) => {
+                let $s = slices(&h, $need)?;
+                $body
+            }
+        }
+    };
+}
+use with_slices;
 
 /// `k` consecutive digits of variable `var` from `offset`.
 fn run_of(var: usize, offset: usize, k: usize) -> impl Iterator<Item = Digit> {
@@ -298,19 +340,6 @@ fn pi_transfer_entropy<'py>(
     })
 }
 
-/// The smallest and largest state of an `int32` array (`(0, 0)` when empty), in one pass.
-#[pyfunction]
-fn pi_range(a: PyReadonlyArrayDyn<'_, i32>) -> PyResult<(i64, i64)> {
-    let s = a
-        .as_slice()
-        .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
-    if s.is_empty() {
-        return Ok((0, 0));
-    }
-    let (lo, hi) = range(s);
-    Ok((lo.into(), hi.into()))
-}
-
 /// Inform's relative entropy of the state distributions of two `int32` series (every state in
 /// `0..b`, checked by the caller): `Σ u·log2(u/v)` over the states (NaN if `ys` never takes a
 /// state `xs` takes), or with `local`, `log2(p/q)` of the counts of every state `0..b`.
@@ -324,23 +353,20 @@ fn pi_relative_entropy<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let hist = |a: &Bound<'py, PyAny>| -> PyResult<(Vec<u32>, usize)> {
         let digits = [Digit { var: 0, offset: 0 }];
-        let held: PyReadonlyArrayDyn<'py, i32> = a
-            .extract()
-            .map_err(|_| PyTypeError::new_err("expected int32 numpy arrays"))?;
-        let s = held
-            .as_slice()
-            .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
-        let l = Layout {
-            n: 1,
-            m: s.len(),
-            span: 1,
-            b,
-            digits: &digits,
-            groups: &[],
-        };
         let mut counts = vec![0u32; b as usize];
-        dense_pass(&[s], &l, s.len(), Pass::Count(&mut counts));
-        Ok((counts, s.len()))
+        let len = with_slices!(std::slice::from_ref(a), None, |s| {
+            let l = Layout {
+                n: 1,
+                m: s[0].len(),
+                span: 1,
+                b,
+                digits: &digits,
+                groups: &[],
+            };
+            dense_pass(&s, &l, s[0].len(), Pass::Count(&mut counts));
+            s[0].len()
+        });
+        Ok((counts, len))
     };
     let ((p, np), (q, nq)) = (hist(&x)?, hist(&y)?);
     if local {
@@ -374,7 +400,6 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pi_local_entropy_rate, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_mutual_info, m)?)?;
     m.add_function(wrap_pyfunction!(pi_conditional_entropy, m)?)?;
-    m.add_function(wrap_pyfunction!(pi_range, m)?)?;
     m.add_function(wrap_pyfunction!(pi_relative_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(pi_transfer_entropy, m)?)?;
     Ok(())

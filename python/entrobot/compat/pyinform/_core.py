@@ -16,7 +16,6 @@ __all__ = [
     "check_history",
     "check_negative",
     "common",
-    "extent",
     "runs",
     "scan",
     "ulong",
@@ -40,15 +39,6 @@ def scan(xs: np.ndarray) -> tuple[int, int, np.ndarray | None]:
     if xs.size == 0:
         np.amax(xs)
     return _entrobot.pi_narrow(xs)
-
-
-def extent(xs: np.ndarray) -> tuple[int, int, None]:
-    """``(min, max, None)``: :func:`scan` without the symbols (the ``pi_*`` functions read
-    the ``int32`` array itself)."""
-    if xs.size == 0:
-        np.amax(xs)
-    lo, hi = _entrobot.pi_range(xs)
-    return lo, hi, None
 
 
 def common(*arrays: np.ndarray) -> list[np.ndarray]:

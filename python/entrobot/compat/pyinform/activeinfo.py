@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_history, extent, runs, scan, ulong
+from ._core import check_history, runs, scan, ulong
 
 
 def active_info(series, k, local=False):
@@ -20,11 +20,11 @@ def active_info(series, k, local=False):
         raise ValueError("empty timeseries")
     elif xs.ndim > 2:
         raise ValueError("dimension greater than 2")
-    lo, hi, a = extent(xs) if local is True else scan(xs)
+    lo, hi, a = scan(xs)
     b = max(2, hi + 1)
     n, m = runs(xs)
     k = ulong(k)
     check_history(lo, n, m, b, k)
     if local is True:
-        return _entrobot.pi_local_active_info(xs, n, m, b, k).reshape(n, m - k)
+        return _entrobot.pi_local_active_info(a, n, m, b, k).reshape(n, m - k)
     return _entrobot.active_info(a.reshape(n, m), k)

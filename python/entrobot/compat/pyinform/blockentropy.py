@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_history, extent, runs, scan, ulong
+from ._core import check_history, runs, scan, ulong
 
 
 def block_entropy(series, k, local=False):
@@ -21,12 +21,12 @@ def block_entropy(series, k, local=False):
         raise ValueError("empty timeseries")
     elif xs.ndim > 2:
         raise ValueError("dimension greater than 2")
-    lo, hi, a = extent(xs) if local is True else scan(xs)
+    lo, hi, a = scan(xs)
     b = max(2, hi + 1)
     n, m = runs(xs)
     k = ulong(k)
     check_history(lo, n, m, b, k)
     if local is True:
         # Inform's −log2(s/N): −0.0 for a window every window equals, as PyInform.
-        return _entrobot.pi_local_block_entropy(xs, n, m, b, k).reshape(n, m - k + 1)
+        return _entrobot.pi_local_block_entropy(a, n, m, b, k).reshape(n, m - k + 1)
     return _entrobot.block_entropy(a.reshape(n, m), k)

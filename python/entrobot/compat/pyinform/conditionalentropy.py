@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, extent
+from ._core import check_negative, common, scan
 
 
 def conditional_entropy(xs, ys, local=False):
@@ -20,11 +20,12 @@ def conditional_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    lx, hx, _ = extent(us)  # ValueError if empty
-    ly, hy, _ = extent(vs)
+    lx, hx, a = scan(us)  # ValueError if empty
+    ly, hy, c = scan(vs)
     check_negative(lx, ly)
+    a, c = common(a, c)
     # Inform's log2(count(x) / count(x, y)) at each step (one base for the joint code), or
     # their mean.
     b = max(2, hx + 1, hy + 1)
-    ce = _entrobot.pi_conditional_entropy(us, vs, us.size, b, local is True)
+    ce = _entrobot.pi_conditional_entropy(a, c, a.size, b, local is True)
     return ce.reshape(us.shape) if local is True else ce

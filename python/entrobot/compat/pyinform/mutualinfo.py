@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, common, extent, scan
+from ._core import check_negative, common, scan
 
 
 def mutual_info(xs, ys, local=False):
@@ -19,13 +19,12 @@ def mutual_info(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    read = extent if local is True else scan
-    lx, hx, a = read(us)  # ValueError if empty
-    ly, hy, c = read(vs)
+    lx, hx, a = scan(us)  # ValueError if empty
+    ly, hy, c = scan(vs)
     check_negative(lx, ly)
+    a, c = common(a, c)
     if local is True:
         # One base for the joint code: the values are those of Inform's bx, by.
         b = max(2, hx + 1, hy + 1)
-        return _entrobot.pi_local_mutual_info(us, vs, us.size, b).reshape(us.shape)
-    a, c = common(a, c)
+        return _entrobot.pi_local_mutual_info(a, c, a.size, b).reshape(us.shape)
     return _entrobot.mutual_info(a.reshape(1, -1), c.reshape(1, -1))

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, extent
+from ._core import check_negative, common, scan
 
 
 def relative_entropy(xs, ys, local=False):
@@ -22,8 +22,9 @@ def relative_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    lx, hx, _ = extent(us)  # ValueError if empty
-    ly, hy, _ = extent(vs)
+    lx, hx, a = scan(us)  # ValueError if empty
+    ly, hy, c = scan(vs)
     b = max(2, hx + 1, hy + 1)
     check_negative(lx, ly)
-    return _entrobot.pi_relative_entropy(us, vs, b, local is True)
+    a, c = common(a, c)
+    return _entrobot.pi_relative_entropy(a, c, b, local is True)
