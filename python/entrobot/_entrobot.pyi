@@ -51,9 +51,18 @@ def pi_local_entropy_rate(
 def pi_local_mutual_info(
     x: npt.NDArray[Any], y: npt.NDArray[Any], size: int, b: int
 ) -> npt.NDArray[np.float64]: ...
-def pi_local_conditional_entropy(
-    x: npt.NDArray[Any], y: npt.NDArray[Any], size: int, b: int
-) -> npt.NDArray[np.float64]: ...
+def pi_conditional_entropy(
+    x: npt.NDArray[Any], y: npt.NDArray[Any], size: int, b: int, local: bool
+) -> npt.NDArray[np.float64] | float: ...
+def pi_relative_entropy(
+    x: npt.NDArray[Any], y: npt.NDArray[Any], b: int, local: bool
+) -> npt.NDArray[np.float64] | float: ...
+def pi_relative_entropy_bytes(
+    x: npt.NDArray[np.int32], y: npt.NDArray[np.int32], local: bool
+) -> npt.NDArray[np.float64] | float | None: ...
+def pi_conditional_entropy_bytes(
+    x: npt.NDArray[np.int32], y: npt.NDArray[np.int32]
+) -> float | None: ...
 def pi_transfer_entropy(
     source: npt.NDArray[Any],
     target: npt.NDArray[Any],

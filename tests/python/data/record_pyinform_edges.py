@@ -7,7 +7,8 @@ Each record: module, function, args, kwargs and either the result (a float, or a
 with its shape; floats as repr strings so -0.0, nan and inf survive JSON) or the exception's
 type and message. The cases: series no longer than the history, one-row 2-D arrays against
 1-D arrays, constant series (the sign of zero of every local value), empty and negative
-input, and small seeded random series whose local values are compared bit for bit."""
+input, small seeded random series whose local values are compared bit for bit, and a wide
+alphabet."""
 
 import json
 import sys
@@ -82,6 +83,12 @@ for shape in ((40,), (3, 20)):
     case("mutualinfo", "mutual_info", x, y, local=True)
     case("conditionalentropy", "conditional_entropy", x, y, local=True)
     case("relativeentropy", "relative_entropy", x, y, local=True)
+# A wide alphabet (uint32 symbols; joint spaces too large for dense tables).
+w = np.random.default_rng(16).integers(0, 1000, size=(2, 120)).tolist()
+case("blockentropy", "block_entropy", w[0], 3, local=True)
+case("activeinfo", "active_info", w, 2, local=True)
+case("mutualinfo", "mutual_info", w[0], w[1], local=True)
+case("conditionalentropy", "conditional_entropy", w[0], w[1], local=True)
 
 
 def encode(v):

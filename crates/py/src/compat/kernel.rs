@@ -293,3 +293,76 @@ pub(super) fn dense_pass<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, 
     }
     dense_pass_body(vars, l, per_run, pass)
 }
+
+/// Counts of the states `0..=255` of `s` (indexed by state), or `None` if a state is outside
+/// that range (negative or larger): one pass, no copy, four interleaved tables.
+#[inline(always)]
+fn byte_counts_body(s: &[i32]) -> Option<Vec<u64>> {
+    let mut total = vec![0u64; 257];
+    for big in s.chunks(1 << 30) {
+        let mut t = [[0u32; 257]; 4];
+        let quads = big.chunks_exact(4);
+        let tail = quads.remainder();
+        for q in quads {
+            for j in 0..4 {
+                t[j][(q[j] as u32).min(256) as usize] += 1;
+            }
+        }
+        for &v in tail {
+            t[0][(v as u32).min(256) as usize] += 1;
+        }
+        for row in &t {
+            for (o, &c) in total.iter_mut().zip(row.iter()) {
+                *o += u64::from(c);
+            }
+        }
+    }
+    if total[256] != 0 {
+        return None;
+    }
+    total.truncate(256);
+    Some(total)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn byte_counts_avx2(s: &[i32]) -> Option<Vec<u64>> {
+    byte_counts_body(s)
+}
+
+/// [`byte_counts_body`], vectorised where the CPU allows.
+pub(super) fn byte_counts(s: &[i32]) -> Option<Vec<u64>> {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU supports AVX2, checked just above.
+        return unsafe { byte_counts_avx2(s) };
+    }
+    byte_counts_body(s)
+}
+
+/// Counts of the pairs `(x_t, y_t)` of states `0..=255`, indexed `x · 256 + y`, or `None` if a
+/// state is outside that range: one pass over both, no copy.
+pub(super) fn byte_pair_counts(x: &[i32], y: &[i32]) -> Option<Vec<u64>> {
+    const OUT: usize = 1 << 16;
+    let mut total = vec![0u64; OUT + 1];
+    for (bx, by) in x.chunks(1 << 30).zip(y.chunks(1 << 30)) {
+        let mut t = vec![0u32; OUT + 1];
+        for (&u, &v) in bx.iter().zip(by) {
+            let (u, v) = (u as u32, v as u32);
+            let i = if u < 256 && v < 256 {
+                (u << 8 | v) as usize
+            } else {
+                OUT
+            };
+            t[i] += 1;
+        }
+        for (o, &c) in total.iter_mut().zip(&t) {
+            *o += u64::from(c);
+        }
+    }
+    if total[OUT] != 0 {
+        return None;
+    }
+    total.truncate(OUT);
+    Some(total)
+}

@@ -19,7 +19,9 @@ use pyo3::prelude::*;
 
 mod kernel;
 
-use kernel::{Digit, Layout, Pass, dense_pass, local_values, narrow};
+use kernel::{
+    Digit, Layout, Pass, byte_counts, byte_pair_counts, dense_pass, local_values, narrow,
+};
 
 /// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
 /// state is in `0..=255`, else `uint32`; `None` when a state is negative. An empty array gives
@@ -369,11 +371,27 @@ fn pi_relative_entropy<'py>(
         Ok((counts, len))
     };
     let ((p, np), (q, nq)) = (hist(&x)?, hist(&y)?);
+    let (p, q): (Vec<u64>, Vec<u64>) = (
+        p.into_iter().map(u64::from).collect(),
+        q.into_iter().map(u64::from).collect(),
+    );
+    relative_entropy_of(py, &p, &q, np, nq, local)
+}
+
+/// Inform's relative entropy (or its local values) from the counts of the states `0..b`.
+fn relative_entropy_of<'py>(
+    py: Python<'py>,
+    p: &[u64],
+    q: &[u64],
+    np: usize,
+    nq: usize,
+    local: bool,
+) -> PyResult<Bound<'py, PyAny>> {
     if local {
         let v: Vec<f64> = p
             .iter()
-            .zip(&q)
-            .map(|(&p, &q)| (f64::from(p) / f64::from(q)).log2())
+            .zip(q)
+            .map(|(&p, &q)| (p as f64 / q as f64).log2())
             .collect();
         return Ok(PyArray1::from_vec(py, v).into_any());
     }
@@ -381,9 +399,9 @@ fn pi_relative_entropy<'py>(
     if np == 0 || nq == 0 {
         re = f64::NAN;
     }
-    for (&u, &v) in p.iter().zip(&q) {
+    for (&u, &v) in p.iter().zip(q) {
         if u != 0 && v != 0 {
-            let (u, v) = (f64::from(u) / np as f64, f64::from(v) / nq as f64);
+            let (u, v) = (u as f64 / np as f64, v as f64 / nq as f64);
             re += u * (u / v).log2();
         } else if u != 0 {
             re = f64::NAN;
@@ -391,6 +409,66 @@ fn pi_relative_entropy<'py>(
         }
     }
     Ok(re.into_pyobject(py)?.into_any())
+}
+
+/// The largest state with a count, or 0.
+fn top(counts: &[u64]) -> usize {
+    counts.iter().rposition(|&c| c != 0).unwrap_or(0)
+}
+
+/// [`pi_relative_entropy`] straight from two `int32` arrays whose states are all in
+/// `0..=255` (one pass each, no copy); `None` when a state is outside that range (the caller
+/// then narrows and checks).
+#[pyfunction]
+fn pi_relative_entropy_bytes<'py>(
+    py: Python<'py>,
+    x: PyReadonlyArrayDyn<'py, i32>,
+    y: PyReadonlyArrayDyn<'py, i32>,
+    local: bool,
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    let contiguous = |_| PyValueError::new_err("the series must be a contiguous array");
+    let (xs, ys) = (
+        x.as_slice().map_err(contiguous)?,
+        y.as_slice().map_err(contiguous)?,
+    );
+    let (Some(p), Some(q)) = (byte_counts(xs), byte_counts(ys)) else {
+        return Ok(None);
+    };
+    // PyInform's b: one more than the largest state of either, at least 2.
+    let b = (top(&p).max(top(&q)) + 1).max(2);
+    relative_entropy_of(py, &p[..b], &q[..b], xs.len(), ys.len(), local).map(Some)
+}
+
+/// The mean of [`pi_conditional_entropy`]'s local values (`H(ys | xs)`) straight from two
+/// `int32` arrays of one length whose states are all in `0..=255` (one pass, no copy); `None`
+/// when a state is outside that range.
+#[pyfunction]
+fn pi_conditional_entropy_bytes(
+    x: PyReadonlyArrayDyn<'_, i32>,
+    y: PyReadonlyArrayDyn<'_, i32>,
+) -> PyResult<Option<f64>> {
+    let contiguous = |_| PyValueError::new_err("the series must be a contiguous array");
+    let (xs, ys) = (
+        x.as_slice().map_err(contiguous)?,
+        y.as_slice().map_err(contiguous)?,
+    );
+    if xs.len() != ys.len() || xs.is_empty() {
+        return Err(PyValueError::new_err(
+            "the two series must have the same, non-zero length",
+        ));
+    }
+    let Some(joint) = byte_pair_counts(xs, ys) else {
+        return Ok(None);
+    };
+    // As the dense kernel: joint states in code order (x-major), log2(count(x) / count(x, y)).
+    let mut sum = 0.0;
+    for row in joint.chunks(256) {
+        let m = row.iter().sum::<u64>() as f64;
+        for &c in row.iter().filter(|&&c| c != 0) {
+            sum += c as f64 * (m / c as f64).log2();
+        }
+    }
+    Ok(Some(sum / xs.len() as f64))
 }
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -401,6 +479,8 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pi_local_mutual_info, m)?)?;
     m.add_function(wrap_pyfunction!(pi_conditional_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(pi_relative_entropy, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_relative_entropy_bytes, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_conditional_entropy_bytes, m)?)?;
     m.add_function(wrap_pyfunction!(pi_transfer_entropy, m)?)?;
     Ok(())
 }

@@ -20,7 +20,14 @@ def conditional_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    lx, hx, a = scan(us)  # ValueError if empty
+    if us.size == 0 or vs.size == 0:
+        np.amax(us), np.amax(vs)  # PyInform's ValueError
+    if local is not True:
+        # States all in 0..255 (the usual case): the joint counts straight from the arrays.
+        ce = _entrobot.pi_conditional_entropy_bytes(us, vs)
+        if ce is not None:
+            return ce
+    lx, hx, a = scan(us)
     ly, hy, c = scan(vs)
     check_negative(lx, ly)
     a, c = common(a, c)

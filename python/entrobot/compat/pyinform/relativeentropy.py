@@ -22,7 +22,13 @@ def relative_entropy(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
-    lx, hx, a = scan(us)  # ValueError if empty
+    if us.size == 0 or vs.size == 0:
+        np.amax(us), np.amax(vs)  # PyInform's ValueError
+    # States all in 0..255 (the usual case): the counts straight from the int32 arrays.
+    re = _entrobot.pi_relative_entropy_bytes(us, vs, local is True)
+    if re is not None:
+        return re
+    lx, hx, a = scan(us)
     ly, hy, c = scan(vs)
     b = max(2, hx + 1, hy + 1)
     check_negative(lx, ly)
