@@ -6,7 +6,7 @@ use entrobot_sim::{LearnerKind, LearnerParams};
 use pyo3::prelude::*;
 use serde_json::Value;
 
-use crate::value_error;
+use crate::errors::value_error;
 
 /// The validated configuration of a Python call: its keyword arguments, sent by
 /// `entrobot._config` as JSON text of `{section: {key: value}}` (top-level keys bare), each

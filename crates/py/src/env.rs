@@ -13,7 +13,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString, PyTuple};
 
 use crate::config::config_of;
-use crate::value_error;
+use crate::errors::value_error;
 
 /// `stream_seed(master, World, Learning { trial })`: the world stream of a learning trial.
 #[pyfunction]

@@ -8,11 +8,7 @@ use numpy::{PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
-/// A `ValueError` with the message of a Rust error (a local copy of the crate root's, so
-/// this module imports nothing from it).
-fn value_error(e: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(e.to_string())
-}
+use crate::errors::value_error;
 
 type Var<'py> = PyReadonlyArray2<'py, u64>;
 

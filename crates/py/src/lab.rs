@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::config::config_of;
-use crate::value_error;
+use crate::errors::value_error;
 
 /// The rows of learning.csv as JSON records (the results schema's [`Move`]).
 fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<Move> {

@@ -12,24 +12,23 @@
 //! | `env` (`env::vector`, `env::render`) | `entrobot.env` | `RobotCore`, `VecCore`, rendering |
 //! | `info` | `entrobot.info` | the information measures on numpy arrays |
 //! | `info_multi` | `entrobot.info` | the measures over several variables (separable information, flow, integration, PID, black-boxing, TPM, effective information) |
+//! | `compat` | `entrobot.compat.pyinform` | PyInform's `int32` series narrowed in one pass, Inform's local values |
+//! | `errors` | — | the Rust-error-to-`ValueError` conversion every module uses |
 //! | `lab` | `entrobot.lab` | `learn`, `evaluate`, `reproduce` as JSON documents |
 
+mod compat;
 mod config;
 mod env;
+mod errors;
 mod info;
 mod info_multi;
 mod lab;
 
-use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-
-/// A `ValueError` with the message of a Rust error.
-fn value_error(e: impl std::fmt::Display) -> PyErr {
-    PyValueError::new_err(e.to_string())
-}
 
 #[pymodule]
 fn _entrobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    compat::register(m)?;
     config::register(m)?;
     env::register(m)?;
     info::register(m)?;

@@ -9,7 +9,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::config::config_of;
-use crate::value_error;
+use crate::errors::value_error;
 
 /// `n` robots stepped in one call: the engine of `entrobot.RobotVectorEnv` (autoreset
 /// `NEXT_STEP`: a robot whose episode ended is reset by the next `step`, its action ignored).
