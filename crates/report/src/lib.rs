@@ -17,6 +17,7 @@
 //! | module | role |
 //! | --- | --- |
 //! | [`data`] | reads a results directory into [`Results`] |
+//! | `error` | [`ReportError`], what can keep the report from being made |
 //! | `chart` | the toolkit every figure shares: an SVG writer, palette, markers, axes, line charts |
 //! | [`figures`] | the per-policy charts (Figures 4a, 4b, 5, 6) and [`figures::all_figures`] |
 //! | `arena` | Figures 2 and 3: the arena with the robot's paths, the 16 sensor states |
@@ -49,6 +50,7 @@
 mod arena;
 mod chart;
 pub mod data;
+mod error;
 pub mod figures;
 pub mod html;
 pub mod png;
@@ -58,38 +60,9 @@ pub mod study;
 use std::path::PathBuf;
 
 pub use data::{ReadError, Results};
+pub use error::ReportError;
 pub use figures::{DrawError, Figure, SeriesInfo, SeriesKind};
 pub use replay::ReplaySource;
-
-/// A failure to make the report: an unreadable results directory, a figure that could not
-/// be drawn, or a replay of a policy that was not recorded.
-#[derive(Debug, thiserror::Error)]
-pub enum ReportError {
-    /// A file of the results directory is missing or malformed.
-    #[error(transparent)]
-    Read(#[from] ReadError),
-    /// A figure could not be drawn.
-    #[error(transparent)]
-    Draw(#[from] DrawError),
-    /// The replay asked for a policy with no recorded trajectory.
-    #[error("--policy {policy}: no such policy in {} (policies {})", .file.display(), list(.known))]
-    NoSuchPolicy {
-        /// The policy asked for.
-        policy: u32,
-        /// The file of recorded trajectories (`trajectories.csv`).
-        file: PathBuf,
-        /// The policies it has.
-        known: Vec<u32>,
-    },
-}
-
-fn list(known: &[u32]) -> String {
-    known
-        .iter()
-        .map(u32::to_string)
-        .collect::<Vec<_>>()
-        .join(", ")
-}
 
 /// The files derived from a results directory, as paths relative to it and their bytes.
 #[derive(Debug, Clone)]

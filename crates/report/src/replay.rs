@@ -16,8 +16,8 @@
 use entrobot_sim::{Body, SensorState};
 use serde_json::json;
 
-use crate::ReportError;
 use crate::data::{Move, Results};
+use crate::error::ReportError;
 use crate::html::esc;
 
 /// Which recorded trajectory to replay.
