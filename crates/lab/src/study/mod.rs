@@ -17,6 +17,7 @@
 
 mod aggregate;
 mod answer;
+mod derived;
 mod finding_count;
 mod plan;
 mod record;
@@ -25,6 +26,7 @@ mod run;
 pub use crate::results::study::effect_columns;
 pub use aggregate::{Accumulator, Aggregator, FINDING_IDS};
 pub use answer::PowerEffects;
+pub use derived::Finished;
 pub use finding_count::{FindingCount, wilson};
 pub use plan::{FigureSpec, Plan, PlanError, PlanProblem, figure_measures, parse_plan};
 pub use record::{
@@ -32,8 +34,7 @@ pub use record::{
     paper_like, policy_at, story_changes,
 };
 pub use run::{
-    Finished, Outcome, Pending, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume,
-    run_units,
+    Outcome, Pending, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume, run_units,
 };
 
 use serde::{Deserialize, Serialize};
