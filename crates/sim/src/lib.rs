@@ -14,10 +14,10 @@
 //! | [`world`] | the robot world of SPEC §2–4: arena, pose, sensors, actions with noise, rewards |
 //! | [`robot`] | the five [`Action`]s and the 16 [`SensorState`]s |
 //! | [`body`] | the robot's body outline at a pose, for renderers ([`body_corners`]) |
-//! | [`env`] | the [`Environment`] trait (Gymnasium-style `reset`/`step`) learners drive |
+//! | [`env`](mod@env) | the [`Environment`] trait (Gymnasium-style `reset`/`step`) learners drive |
 //! | [`policy`] | [`Policy`]: one action or RAND per state, and its text form |
 //! | [`learn`] | the learners, their parameters and exploration, the learning trial and its history |
-//! | [`rollout`] | frozen-policy runs, one move at a time ([`rollout()`]): the scalar kernel |
+//! | [`rollout`](mod@rollout) | frozen-policy runs, one move at a time ([`rollout()`]): the scalar kernel |
 //! | [`lanes`] | frozen-policy runs in SIMD lanes ([`lanes::rollout_lanes`]): the evaluation kernel; robots stepped with given actions ([`lanes::RobotBatch`]) |
 //! | [`seeding`] | the named random streams ([`Stream`], [`stream_seed`]) |
 //!

@@ -20,7 +20,7 @@ pub(super) fn trial_moves(config: &crate::config::ExperimentConfig, r: &TrialRec
         + r.policies.len() as u64 * config.evaluation.runs * config.evaluation.moves
 }
 
-/// What [`finish`] and [`merge`] wrote.
+/// What [`super::finish`] and [`super::merge`] wrote.
 #[derive(Debug, Clone)]
 pub struct Finished {
     /// The job.

@@ -3,7 +3,7 @@
 use crate::policy::Policy;
 use crate::seeding::Stream;
 
-/// A learner driven through a learning trial by [`run_learning_trial`]: it chooses actions,
+/// A learner driven through a learning trial by [`run_learning_trial`](super::run_learning_trial): it chooses actions,
 /// observes transitions, and exposes its current greedy policy (RAND where it has no
 /// preference), so the trial records a policy history for every learner alike.
 pub trait Learner {

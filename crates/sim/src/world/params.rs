@@ -19,7 +19,7 @@ pub enum ForwardStop {
 /// The parameters of the robot world. Lengths in cm, angles in radians.
 ///
 /// Defaults are the paper's (SPEC §2–3). Validate with [`WorldParams::validate`] (which
-/// [`RobotWorld::new`] calls).
+/// [`RobotWorld::new`](crate::RobotWorld::new) calls).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct WorldParams {
