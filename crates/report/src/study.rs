@@ -1,5 +1,6 @@
 //! Study and sweep figures, and the study page: entropy and total reward against learning
-//! time with 95% bands (read from a study directory's `by_time.csv`), the findings table
+//! time with 95% bands (read from a study directory's `by_time.csv`), the power ladder
+//! (`power.csv`: how often each finding holds against the runs per policy, log x), the findings table
 //! (`findings.csv`, `findings_paper_like.csv`) in a self-contained `study.html`, and a sweep's
 //! chosen measure against its swept key (`points.csv`, `manifest.json`) as `sweep.svg`.
 //! Every number is read from the directory's files.
@@ -177,6 +178,69 @@ fn time_series(rows: &[StatRow], measure: &str, name: &str) -> Curve {
     }
 }
 
+/// The power figure of a study: how often each finding holds against the runs per policy it
+/// is decided on (`power.csv`, log x), with its 95% Wilson band. `None` for a study written
+/// before `power.csv` existed.
+fn power_figure(dir: &Path) -> Res<Option<StudyFigure>> {
+    let path = dir.join(files::POWER);
+    if !path.is_file() {
+        return Ok(None);
+    }
+    let rows = files::read_power(&path)?;
+    let mut rungs: Vec<u64> = rows.iter().map(|r| r.runs).collect();
+    rungs.sort_unstable();
+    rungs.dedup();
+    let mut ids: Vec<&str> = Vec::new();
+    for r in &rows {
+        if !ids.contains(&r.finding.as_str()) {
+            ids.push(&r.finding);
+        }
+    }
+    let markers = [Marker::Circle, Marker::Triangle, Marker::Square];
+    let series: Vec<Series> = ids
+        .iter()
+        .enumerate()
+        .map(|(i, id)| {
+            let mine: Vec<_> = rows
+                .iter()
+                .filter(|r| r.finding == *id)
+                .filter_map(|r| Some((r.runs as f64, r.fraction?, r.ci_low?, r.ci_high?)))
+                .collect();
+            Series {
+                name: (*id).to_string(),
+                kind: SeriesKind::BandLine,
+                color: PALETTE[i % PALETTE.len()],
+                marker: markers[i % markers.len()],
+                points: mine.iter().map(|p| (p.0, p.1)).collect(),
+                band: mine.iter().map(|p| (p.0, p.2, p.3)).collect(),
+            }
+        })
+        .collect();
+    let legend: Vec<Entry> = series
+        .iter()
+        .map(|s| Entry::new(s.name.clone(), s.kind, s.color, s.marker))
+        .collect();
+    let svg = LineChart {
+        title: "How often each finding holds, by the runs it is decided on",
+        x_desc: "frozen runs per policy (log scale)",
+        y_desc: "fraction of trials where it holds",
+        x: Axis::log_integers(&rungs),
+        y: Axis::nice(0.0, 1.0, false, 5),
+        x_grid: true,
+        series: &series,
+        legend: &legend,
+    }
+    .svg();
+    let trials = rows.first().map_or(0, |r| r.trials);
+    Ok(Some(StudyFigure::new(
+        "power.svg",
+        format!(
+            "The power ladder: each finding decided on the first r frozen runs of every policy of every trial (r on a log scale), the fraction of trials where it holds with its 95% Wilson band; C6 over the trials it applies to ({trials} trials in all for the others)."
+        ),
+        svg,
+    )?))
+}
+
 /// The study figures of the study directory `dir`: entropy and total reward against
 /// learning time, with 95% bands over trials.
 pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
@@ -194,7 +258,8 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
         integer: true,
         from_zero: true,
     };
-    Ok(vec![
+    let power = power_figure(dir)?;
+    let mut figures = vec![
         StudyFigure::new(
             "study_entropy.svg",
             format!(
@@ -227,7 +292,9 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
                 true,
             ),
         )?,
-    ])
+    ];
+    figures.extend(power);
+    Ok(figures)
 }
 
 fn findings_table(dir: &Path) -> Res<String> {

@@ -17,6 +17,8 @@ pub struct Axis {
     pub ticks: Vec<f64>,
     /// Decimals of the tick labels.
     pub decimals: usize,
+    /// Whether values sit on a log10 scale (`lo > 0`), as a power ladder's runs per policy.
+    pub log: bool,
 }
 
 impl Axis {
@@ -68,6 +70,7 @@ impl Axis {
             hi,
             ticks,
             decimals,
+            log: false,
         }
     }
 
@@ -78,6 +81,30 @@ impl Axis {
             hi,
             ticks: ticks.into_iter().map(|t| t as f64).collect(),
             decimals: 0,
+            log: false,
+        }
+    }
+
+    /// A log10 axis over the positive whole numbers `ticks` (ascending), ticked at each: the
+    /// rungs of a power ladder. A little room is left at either end.
+    pub fn log_integers(ticks: &[u64]) -> Axis {
+        let lo = ticks.first().copied().unwrap_or(1).max(1) as f64;
+        let hi = (ticks.last().copied().unwrap_or(10) as f64).max(lo * 10.0);
+        Axis {
+            lo: lo / 1.25,
+            hi: hi * 1.25,
+            ticks: ticks.iter().map(|&t| t as f64).collect(),
+            decimals: 0,
+            log: true,
+        }
+    }
+
+    /// Where `v` sits between `lo` (0) and `hi` (1), on this axis's scale.
+    pub fn frac(&self, v: f64) -> f64 {
+        if self.log {
+            (v.log10() - self.lo.log10()) / (self.hi.log10() - self.lo.log10())
+        } else {
+            (v - self.lo) / (self.hi - self.lo)
         }
     }
 
@@ -196,8 +223,8 @@ impl LineChart<'_> {
         let left = 14.0 + DESC_FONT + 10.0 + label_w + 8.0;
         let (top, right, bottom) = (40.0, 18.0, 52.0);
         let (x0, x1, y0, y1) = (left, w - right, h - bottom, top);
-        let px = |v: f64| x0 + (v - self.x.lo) / (self.x.hi - self.x.lo) * (x1 - x0);
-        let py = |v: f64| y0 - (v - self.y.lo) / (self.y.hi - self.y.lo) * (y0 - y1);
+        let px = |v: f64| x0 + self.x.frac(v) * (x1 - x0);
+        let py = |v: f64| y0 - self.y.frac(v) * (y0 - y1);
         let mut svg = Svg::new(w, h);
         svg.text(
             ((x0 + x1) / 2.0, 24.0),
