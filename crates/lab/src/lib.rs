@@ -18,6 +18,8 @@
 
 pub mod analysis;
 pub mod bench;
+pub mod checkpoints;
+pub mod checkpoints_files;
 pub mod comparison;
 pub mod config;
 pub mod documents;
