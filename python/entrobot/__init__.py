@@ -44,7 +44,7 @@ if getattr(_entrobot, "BUILD_ID", "").partition("+")[2] != _build_id():
 
 import gymnasium as _gym  # noqa: E402
 
-from . import compat, info  # noqa: E402
+from . import compat, info, protocol  # noqa: E402
 from ._config import KEYS as CONFIG_KEYS  # noqa: E402
 from ._entrobot import __version__, world_stream_seed  # noqa: E402
 from .env import ACTIONS, RobotEnv, RobotVectorEnv  # noqa: E402
@@ -59,6 +59,7 @@ __all__ = [
     "compat",
     "evaluate",
     "info",
+    "protocol",
     "learn",
     "reproduce",
     "world_stream_seed",

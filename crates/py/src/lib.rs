@@ -12,11 +12,13 @@
 //! | `env` (`env::vector`, `env::render`) | `entrobot.env` | `RobotCore`, `VecCore`, rendering |
 //! | `info` | `entrobot.info` | the information measures on numpy arrays |
 //! | `lab` | `entrobot.lab` | `learn`, `evaluate`, `reproduce` as JSON documents |
+//! | `protocol` | `entrobot.protocol`, `entrobot.sb3` | checkpoints: seeds, robot evaluation, effects, files |
 
 mod config;
 mod env;
 mod info;
 mod lab;
+mod protocol;
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -32,6 +34,7 @@ fn _entrobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     env::register(m)?;
     info::register(m)?;
     lab::register(m)?;
+    protocol::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The hash of the sources this extension is built from (build.rs); the Python package
     // compares it with the one written beside its own files.
