@@ -358,3 +358,18 @@ def test_sb3_callback_trains():
     cb = EntropyCheckpoints("entrobot/Robot-v0", every=100, runs=2, moves=30)
     model.learn(300, callback=cb)
     assert [r["step"] for r in cb.result.summary] == [0, 100, 200, 300]
+
+
+def test_cli_report_draws_a_checkpoints_result(tmp_path):
+    exe = entrobot_binary()
+    if exe is None:
+        pytest.fail("no entrobot binary: set ENTROBOT_BIN or run cargo build -p entrobot-cli")
+    protocol.evaluate(lake, [right, down, to_goal], runs=3, moves=12, steps=[0, 50, 100], out=tmp_path / "r")
+    out = subprocess.run([exe, "report", str(tmp_path / "r")], check=True, capture_output=True, text=True)
+    assert "checkpoints.html" in out.stdout
+    for name in ["checkpoints_entropy.svg", "checkpoints_entropy.png", "checkpoints_reward.svg", "checkpoints_reward.png"]:
+        assert (tmp_path / "r" / "figures" / name).stat().st_size > 0
+    svg = (tmp_path / "r" / "figures" / "checkpoints_entropy.svg").read_text()
+    assert "H(S)" in svg and "H(R1)" not in svg
+    # The files the protocol wrote still read back: the report adds, never edits.
+    protocol.read(tmp_path / "r")

@@ -86,6 +86,11 @@ fn write_files(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
 /// results directory `dir`, from its files alone.
 pub fn write_report(dir: &Path) -> Result<usize> {
     check_dir(dir)?;
+    if entrobot_report::checkpoints::is_checkpoints(dir) {
+        let files = entrobot_report::checkpoints::render_checkpoints(dir)?;
+        write_files(dir, &files)?;
+        return Ok(files.len());
+    }
     let rendered = entrobot_report::render(dir)?;
     write_files(dir, &rendered.files)?;
     Ok(rendered.files.len())
@@ -94,11 +99,12 @@ pub fn write_report(dir: &Path) -> Result<usize> {
 /// `entrobot report DIR`.
 pub fn cmd_report(a: ReportArgs, out: &mut dyn Write) -> Result<()> {
     let n = write_report(&a.dir)?;
-    writeln!(
-        out,
-        "{n} files written to {}: figures/*.svg and *.png, report.html, replay.html",
-        a.dir.display()
-    )?;
+    let what = if entrobot_report::checkpoints::is_checkpoints(&a.dir) {
+        "figures/checkpoints_*.svg and *.png, checkpoints.html"
+    } else {
+        "figures/*.svg and *.png, report.html, replay.html"
+    };
+    writeln!(out, "{n} files written to {}: {what}", a.dir.display())?;
     Ok(())
 }
 

@@ -24,6 +24,7 @@
 //! | [`html`] | `report.html` |
 //! | [`replay`] | `replay.html`, the animated trajectory |
 //! | [`study`] | a study's or sweep's figures and `study.html` |
+//! | [`checkpoints`] | a checkpoints result's figures (entropy, reward against training steps) |
 //!
 //! ## Example
 //!
@@ -47,6 +48,7 @@
 
 mod arena;
 mod chart;
+pub mod checkpoints;
 pub mod data;
 pub mod figures;
 pub mod html;
