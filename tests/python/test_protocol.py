@@ -7,7 +7,9 @@ from __future__ import annotations
 import csv
 import json
 import math
+import pathlib
 import subprocess
+import sys
 
 import gymnasium as gym
 import numpy as np
@@ -373,3 +375,29 @@ def test_cli_report_draws_a_checkpoints_result(tmp_path):
     assert "H(S)" in svg and "H(R1)" not in svg
     # The files the protocol wrote still read back: the report adds, never edits.
     protocol.read(tmp_path / "r")
+
+
+# --- the examples stay runnable --------------------------------------------------------------
+
+EXAMPLES = pathlib.Path(__file__).resolve().parents[2] / "examples"
+
+
+@pytest.mark.parametrize("script", ["protocol_frozenlake.py", "protocol_taxi.py", "protocol_cliffwalking.py"])
+def test_tabular_examples_run(script):
+    out = subprocess.run(
+        [sys.executable, str(EXAMPLES / script), "--seeds", "2", "--episodes", "30", "--every", "500",
+         "--runs", "2", "--moves", "20"],
+        check=True, capture_output=True, text=True, cwd=EXAMPLES,
+    ).stdout
+    assert "learning_H_action" in out and "C2s  holds in" in out, out
+
+
+def test_sb3_example_says_when_it_skips():
+    try:
+        import stable_baselines3  # noqa: F401
+    except ImportError:
+        out = subprocess.run([sys.executable, str(EXAMPLES / "protocol_sb3.py")], check=True,
+                             capture_output=True, text=True).stdout
+        assert out.startswith("skipped: stable-baselines3 is not installed")
+    else:
+        pytest.skip("stable-baselines3 is installed: examples/protocol_sb3.py trains for minutes, run it by hand")
