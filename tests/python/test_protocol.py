@@ -266,6 +266,24 @@ def test_robot_policies_equal_the_cli(tmp_path):
             assert mine[f"{m}_ci95"] == float(theirs[f"{m}_ci95"])
 
 
+@pytest.mark.parametrize("spec", ["rand", "none=F,FL=R,FR=A,FL+FR=A", "none=F,FL=R,FR=L,FL+FR=L"])
+def test_robot_policy_equals_entrobot_evaluate(spec):
+    exe = entrobot_binary()
+    if exe is None:
+        pytest.fail("no entrobot binary: set ENTROBOT_BIN or run cargo build -p entrobot-cli")
+    policies = [Policy("rand"), Policy(spec)]
+    res = protocol.evaluate(lambda: entrobot.RobotEnv(), policies, runs=5, moves=150, seed=3)
+    for k, p in enumerate(policies, start=1):
+        doc = json.loads(subprocess.run(
+            [exe, "evaluate", "--policy", p.spec, "--checkpoint", str(k), "--seed", "3", "--runs", "5",
+             "--moves", "150", "--json"], check=True, capture_output=True, text=True).stdout)
+        row = res.summary[k - 1]
+        assert doc["policy"] == row["spec"]
+        for m in protocol.MEASURES:
+            assert row[f"{m}_mean"] == doc["mean"][m], (k, m)
+            assert row[f"{m}_ci95"] == doc["ci95"][m], (k, m)
+
+
 def test_robot_policy_matches_evaluate_by_hand():
     # A robot that never moves: state `none` every move, one action, no reward.
     res = protocol.evaluate(lambda: entrobot.RobotEnv(), [Policy("none=N")], runs=2, moves=50)

@@ -150,6 +150,11 @@ struct EvaluateArgs {
     /// Master seed.
     #[arg(long)]
     seed: Option<u64>,
+    /// Evaluate the policy as checkpoint K (from 1) of trial 0: the streams of
+    /// (seed, 0, K, run), as `entrobot.protocol` and `reproduce` with
+    /// `evaluation.policies = "checkpoints"` use.
+    #[arg(long, value_name = "K", value_parser = clap::value_parser!(u64).range(1..))]
+    checkpoint: Option<u64>,
     /// Print JSON instead of a table.
     #[arg(long)]
     json: bool,
@@ -492,8 +497,16 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
             c.evaluation.moves = m;
         }
     })?;
-    // A user's policy is policy number 0 of trial 0 (SPEC §8 streams).
-    let eval = evaluate_policies(&config, 0, &[(0, &policy)])
+    // A user's policy is policy number 0 of trial 0 (SPEC §8 streams), or checkpoint K.
+    let mut config = config;
+    let number = match a.checkpoint {
+        Some(k) => {
+            config.evaluation.policies = entrobot_lab::EvaluatedPolicies::Checkpoints;
+            k
+        }
+        None => 0,
+    };
+    let eval = evaluate_policies(&config, 0, &[(number, &policy)])
         .pop()
         .expect("one policy in, one out");
     let total: u64 = eval.state_counts.iter().sum();
