@@ -264,6 +264,9 @@ def test_robot_policies_equal_the_cli(tmp_path):
         for m in protocol.MEASURES:
             assert mine[f"{m}_mean"] == float(theirs[f"{m}_mean"])
             assert mine[f"{m}_ci95"] == float(theirs[f"{m}_ci95"])
+    back = protocol.read(tmp_path / "p")
+    assert back.summary == res.summary and back.findings == res.findings
+    assert [r["spec"] for r in back.summary] == [p.spec for p in policies]
 
 
 @pytest.mark.parametrize("spec", ["rand", "none=F,FL=R,FR=A,FL+FR=A", "none=F,FL=R,FR=L,FL+FR=L"])
