@@ -34,6 +34,8 @@ def main() -> int:
     p.add_argument("--runs", type=int, default=20)
     p.add_argument("--seeds", type=int, default=3)
     p.add_argument("--out", default=None)
+    p.add_argument("--stochastic", action="store_true",
+                   help="sample actions from the policy (predict(deterministic=False), torch seeded per checkpoint)")
     a = p.parse_args()
     try:
         import stable_baselines3 as sb3
@@ -47,7 +49,8 @@ def main() -> int:
         algo = sb3.DQN if a.algo == "dqn" else sb3.PPO
         model = algo("MlpPolicy", "entrobot/Robot-v0", seed=seed, verbose=0)
         out = f"{a.out}/{a.algo}-seed{seed}" if a.out else None
-        cb = EntropyCheckpoints("entrobot/Robot-v0", every=a.every, runs=a.runs, moves=200, seed=seed, out=out)
+        cb = EntropyCheckpoints("entrobot/Robot-v0", every=a.every, runs=a.runs, moves=200, seed=seed, out=out,
+                                deterministic=not a.stochastic)
         model.learn(a.steps, callback=cb)
         results.append(cb.result)
         print(f"seed {seed}: " + ", ".join(
@@ -57,7 +60,9 @@ def main() -> int:
     # The paper's learner, its checkpoints every 10 moves of its 502-move trial.
     paper = [entrobot.reproduce(seed=s, evaluation_runs=a.runs, evaluation_policies="checkpoints")
              for s in range(1, a.seeds + 1)]
-    print(f"{a.algo.upper()} on entrobot/Robot-v0, {a.steps} steps, {a.seeds} seeds, {a.runs} frozen runs per checkpoint")
+    how = "sampled" if a.stochastic else "deterministic"
+    print(f"{a.algo.upper()} on entrobot/Robot-v0, {a.steps} steps, {a.seeds} seeds, {a.runs} frozen runs per checkpoint, "
+          f"{how} actions")
     for m, label in [("H_state", "H(S)"), ("H_action", "H(A)"), ("total_reward", "reward")]:
         first = [r.summary[0][m + "_mean"] for r in results]
         last = [r.summary[-1][m + "_mean"] for r in results]

@@ -91,6 +91,9 @@ class Stochastic:
 
 #: The run index of the agent stream the uniform-state prediction of a Stochastic policy uses.
 PREDICTION_RUN = 2**64 - 1
+#: The run index of the agent stream that seeds a sampling ``predict`` (``seed_policy``) before
+#: a checkpoint's runs.
+SAMPLING_RUN = 2**64 - 2
 
 
 def _agent_rng(seed: int, trial: int, checkpoint: int, run: int) -> np.random.Generator:
@@ -147,8 +150,9 @@ def _default_state_of(space: gym.Space) -> Callable[[Any], Any] | None:
 class _Actor:
     """Calls one frozen policy on a batch of observations, checking every action."""
 
-    def __init__(self, policy: Any, index: int, action_space: spaces.Discrete) -> None:
+    def __init__(self, policy: Any, index: int, action_space: spaces.Discrete, deterministic: bool = True) -> None:
         self.index = index
+        self.deterministic = deterministic
         self.space = action_space
         self.stochastic = isinstance(policy, Stochastic)
         if self.stochastic:
@@ -182,7 +186,7 @@ class _Actor:
         if self.stochastic:
             actions = [self.fn(o, g) for o, g in zip(observations, rngs)]
         elif self.batched:
-            out = self.fn(np.asarray(observations), deterministic=True)
+            out = self.fn(np.asarray(observations), deterministic=self.deterministic)
             if isinstance(out, tuple):
                 out = out[0]
             out = np.asarray(out).reshape(-1)
@@ -308,6 +312,8 @@ def evaluate(
     steps: Sequence[int] | None = None,
     state_of: Callable[[Any], Any] | None = None,
     reward_binnings: dict[str, Any] | None = None,
+    deterministic: bool = True,
+    seed_policy: Callable[[int], None] | None = None,
     out: Any = None,
 ) -> Result:
     """Evaluates frozen ``policies`` (checkpoints 1, 2, …; the first should be the untrained
@@ -318,7 +324,10 @@ def evaluate(
     objects on ``RobotEnv``. ``steps``: each checkpoint's training step (default 0, 1, 2, …).
     ``state_of(obs)``: a hashable state (needed unless observations are discrete).
     ``reward_binnings``: ``{"R0": …, "R2": …}``, each a callable reward -> label or increasing
-    bin edges. ``out``: a directory to write the tidy files into (all or nothing).
+    bin edges. ``deterministic``: passed to ``predict`` (``False`` samples from an SB3 policy's
+    own distribution, drawn from its own generator: pass ``seed_policy(seed)``, called with the
+    agent-stream seed of each checkpoint before its runs and before its prediction, to make
+    those draws reproducible, e.g. ``torch.manual_seed``). ``out``: a directory to write the tidy files into (all or nothing).
     Errors: ``TypeError``/``ValueError`` naming the argument, before anything runs or is written.
     """
     t0 = time.perf_counter()
@@ -333,6 +342,10 @@ def evaluate(
     if not policies:
         raise ValueError("policies is empty: give at least the untrained policy")
     step_list = _steps(steps, len(policies))
+    if not isinstance(deterministic, bool):
+        raise TypeError(f"deterministic must be True or False, not {type(deterministic).__name__}")
+    if seed_policy is not None and not callable(seed_policy):
+        raise TypeError(f"seed_policy must be a callable seed -> None, not {type(seed_policy).__name__}")
     if state_of is not None and not callable(state_of):
         raise TypeError(f"state_of must be a callable obs -> state, not {type(state_of).__name__}")
     binnings = dict(reward_binnings or {})
@@ -377,7 +390,7 @@ def evaluate(
             f"state_of: the observation space {probe.observation_space} is not discrete; "
             "pass state_of(obs) -> a hashable state"
         )
-    actors = [_Actor(p, i, probe.action_space) for i, p in enumerate(policies)]
+    actors = [_Actor(p, i, probe.action_space, deterministic) for i, p in enumerate(policies)]
     envs = [probe] + [make() for _ in range(runs - 1)]
 
     states: list[list[list[Any]]] = []  # [checkpoint][run][move]
@@ -388,6 +401,8 @@ def evaluate(
         for c, actor in enumerate(actors):
             seeds = [_Seeds(seed, trial, c + 1, r) for r in range(runs)]
             rngs = [_agent_rng(seed, trial, c + 1, r) for r in range(runs)]
+            if seed_policy is not None:
+                seed_policy(_entrobot.protocol_agent_seed(seed, trial, c + 1, SAMPLING_RUN) >> 1)
             obs = [e.reset(seed=s.next())[0] for e, s in zip(envs, seeds)]
             run_states: list[list[Any]] = [[] for _ in range(runs)]
             for t in range(moves):
@@ -415,6 +430,8 @@ def evaluate(
     predicted = []
     for c, actor in enumerate(actors):
         g = _agent_rng(seed, trial, c + 1, PREDICTION_RUN)
+        if seed_policy is not None:
+            seed_policy(_entrobot.protocol_agent_seed(seed, trial, c + 1, PREDICTION_RUN) >> 1)
         acts = actor([example[s] for s in met], [g] * len(met))
         predicted.append(_info.entropy(np.asarray(acts, dtype=np.int64)))
     h_state = math.log2(len(met))

@@ -43,6 +43,11 @@ def _callback_class() -> type:
 
         def __init__(self, env: Any, *, every: int, out: Any = None, verbose: int = 0, **protocol: Any) -> None:
             super().__init__(verbose)
+            if not protocol.get("deterministic", True) and "seed_policy" not in protocol:
+                import torch
+
+                # Sampled actions come from torch's generator: seed it from the run's streams.
+                protocol["seed_policy"] = torch.manual_seed
             self.checkpointer = Checkpointer(env, every=every, **protocol)
             self.out = out
             self.result: Result | None = None
@@ -71,7 +76,11 @@ def _callback_class() -> type:
 
 class EntropyCheckpoints:
     """An SB3 callback: ``EntropyCheckpoints(env, every=N, runs=…, moves=…, seed=…, out=DIR,
-    state_of=…, reward_binnings=…)``; ``env`` is the evaluation environment's id or factory.
+    state_of=…, reward_binnings=…, deterministic=True)``; ``env`` is the evaluation
+    environment's id or factory. ``deterministic=False`` samples each action from the
+    policy's distribution (torch's generator, seeded per checkpoint from the protocol's
+    streams), so an untrained policy behaves at random like the paper's policy 1 rather than
+    as one constant action.
     After ``model.learn`` its ``result`` is the :class:`entrobot.protocol.Result`."""
 
     def __new__(cls, *args: Any, **kwargs: Any) -> Any:

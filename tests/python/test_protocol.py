@@ -166,6 +166,32 @@ def test_batched_predict_is_called_once_per_move():
     assert res.summary[0]["H_state_mean"] == pytest.approx(H(1, 1, 1, 4), abs=1e-12)
 
 
+def test_sampling_predict_is_reproducible_with_seed_policy():
+    class Sampler:
+        """A predict() that samples when not deterministic, from its own generator."""
+
+        def __init__(self):
+            self.rng = np.random.default_rng(12345)
+
+        def predict(self, obs, deterministic=False):
+            if deterministic:
+                return np.full(len(obs), R), None
+            return self.rng.integers(4, size=len(obs)), None
+
+        def seed(self, s):
+            self.rng = np.random.default_rng(s)
+
+    p = Sampler()
+    slippery = lambda: gym.make("FrozenLake-v1")  # noqa: E731
+    fixed = protocol.evaluate(slippery, [p], runs=3, moves=40)
+    assert fixed.summary[0]["H_action_mean"] == 0.0
+    a = protocol.evaluate(slippery, [p], runs=3, moves=40, deterministic=False, seed_policy=p.seed)
+    b = protocol.evaluate(slippery, [p], runs=3, moves=40, deterministic=False, seed_policy=p.seed)
+    assert a.runs == b.runs and a.summary[0]["H_action_mean"] > 1.5
+    with pytest.raises(TypeError, match="seed_policy"):
+        protocol.evaluate(slippery, [p], runs=1, moves=2, seed_policy=3)
+
+
 # --- a small tabular agent (numpy only), through the plain-Python agent interface ----------
 
 
