@@ -448,3 +448,11 @@ def test_sb3_example_says_when_it_skips():
         assert out.startswith("skipped: stable-baselines3 is not installed")
     else:
         pytest.skip("stable-baselines3 is installed: examples/protocol_sb3.py trains for minutes, run it by hand")
+
+
+def test_same_seed_same_files(tmp_path):
+    slippery = lambda: gym.make("FrozenLake-v1")  # noqa: E731
+    for d in ("a", "b"):
+        protocol.evaluate(slippery, [right, to_goal], runs=3, moves=30, seed=9, steps=[0, 10], out=tmp_path / d)
+    for name in ["checkpoints.csv", "runs.csv", "summary.csv", "effects.csv", "findings.json"]:
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
