@@ -22,7 +22,6 @@ Agents that are not SB3's use :class:`entrobot.protocol.Checkpointer` with their
 
 from __future__ import annotations
 
-import copy
 from typing import Any
 
 from .protocol import Checkpointer, Result
@@ -53,8 +52,14 @@ def _callback_class() -> type:
             self.result: Result | None = None
 
         def snapshot(self) -> Any:
-            # The policy network with its weights as they are now; predict() is SB3's own.
-            return copy.deepcopy(self.model.policy)
+            # A new policy of the same class and arguments holding a copy of the weights as
+            # they are now (as SB3's own BasePolicy.load builds one); predict() is SB3's.
+            # A deepcopy of the live policy can fail: tensors of the last update's graph.
+            policy = self.model.policy
+            clone = type(policy)(**policy._get_constructor_parameters()).to(policy.device)
+            clone.load_state_dict({k: v.detach().clone() for k, v in policy.state_dict().items()})
+            clone.set_training_mode(False)
+            return clone
 
         def _on_training_start(self) -> None:
             self.checkpointer.maybe(self.num_timesteps, self)

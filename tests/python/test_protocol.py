@@ -407,6 +407,16 @@ def test_sb3_callback_trains():
     cb = EntropyCheckpoints("entrobot/Robot-v0", every=100, runs=2, moves=30)
     model.learn(300, callback=cb)
     assert [r["step"] for r in cb.result.summary] == [0, 100, 200, 300]
+    # PPO, sampling its actions (torch seeded from the protocol's streams): reproducible.
+    results = []
+    for _ in range(2):
+        model = sb3.PPO("MlpPolicy", "entrobot/Robot-v0", n_steps=64, batch_size=32, n_epochs=2, seed=0)
+        cb = EntropyCheckpoints("entrobot/Robot-v0", every=64, runs=2, moves=30, deterministic=False)
+        model.learn(128, callback=cb)
+        results.append(cb.result)
+    assert [r["step"] for r in results[0].summary] == [0, 64, 128]
+    assert results[0].runs == results[1].runs
+    assert results[0].summary[0]["H_action_mean"] > 1.0  # an untrained PPO policy samples widely
 
 
 def test_cli_report_draws_a_checkpoints_result(tmp_path):
