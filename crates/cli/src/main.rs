@@ -123,6 +123,11 @@ struct EvaluateArgs {
     moves: Option<u64>,
     #[command(flatten)]
     seed: SeedFlag,
+    /// Evaluate the policy as checkpoint K (from 1) of trial 0: the streams of
+    /// (seed, 0, K, run), as `entrobot.protocol` and `reproduce` with
+    /// `evaluation.policies = "checkpoints"` use.
+    #[arg(long, value_name = "K", value_parser = flags::at_least_one)]
+    checkpoint: Option<u64>,
     #[command(flatten)]
     json: JsonFlag,
 }
@@ -418,9 +423,16 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
     let policy =
         Policy::parse_robot(&a.policy).with_context(|| format!("--policy {}", a.policy))?;
     let moves = KeyFlag("evaluation.moves", "--moves", a.moves);
-    let config = a.config.load(&[&a.seed, &a.runs, &moves])?;
-    // A user's policy is policy number 0 of trial 0 (SPEC §8 streams).
-    let eval = evaluate_policies(&config, 0, &[(0, &policy)])
+    let mut config = a.config.load(&[&a.seed, &a.runs, &moves])?.into_config();
+    // A user's policy is policy number 0 of trial 0 (SPEC §8 streams), or checkpoint K.
+    let number = match a.checkpoint {
+        Some(k) => {
+            config.evaluation.policies = entrobot_lab::EvaluatedPolicies::Checkpoints;
+            k
+        }
+        None => 0,
+    };
+    let eval = evaluate_policies(&config, 0, &[(number, &policy)])
         .pop()
         .expect("one policy in, one out");
     if a.json.json {

@@ -37,6 +37,7 @@
 
 pub mod analysis;
 pub mod bench;
+pub mod checkpoints;
 pub mod comparison;
 pub mod config;
 pub mod documents;

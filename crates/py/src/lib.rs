@@ -15,6 +15,7 @@
 //! | `compat` | `entrobot.compat.pyinform` | PyInform's `int32` series narrowed in one pass, Inform's local values |
 //! | `errors` | — | the Rust-error-to-`ValueError` conversion every module uses |
 //! | `lab` | `entrobot.lab` | `learn`, `evaluate`, `reproduce` as JSON documents |
+//! | `protocol` | `entrobot.protocol`, `entrobot.sb3` | checkpoints: seeds, robot evaluation, effects, files |
 
 mod compat;
 mod config;
@@ -23,6 +24,7 @@ mod errors;
 mod info;
 mod info_multi;
 mod lab;
+mod protocol;
 
 use pyo3::prelude::*;
 
@@ -34,6 +36,7 @@ fn _entrobot(m: &Bound<'_, PyModule>) -> PyResult<()> {
     info::register(m)?;
     info_multi::register(m)?;
     lab::register(m)?;
+    protocol::register(m)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     // The hash of the sources this extension is built from (build.rs); the Python package
     // compares it with the one written beside its own files.

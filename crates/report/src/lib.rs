@@ -25,6 +25,7 @@
 //! | [`html`] | `report.html` |
 //! | [`replay`] | `replay.html`, the animated trajectory |
 //! | [`study`] | a study's or sweep's figures and `study.html` |
+//! | [`checkpoints`] | a checkpoints result's figures (entropy, reward against training steps) |
 //!
 //! ## Example
 //!
@@ -49,6 +50,7 @@
 
 mod arena;
 mod chart;
+pub mod checkpoints;
 pub mod data;
 mod error;
 pub mod figures;

@@ -95,6 +95,20 @@ fn effects_and_the_answer_are_written() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("st");
     study(&dir, "4");
+    // The power figure: one line per finding over the rungs 1, 2, 4 on a log axis.
+    let power = std::fs::read_to_string(dir.join("figures/power.svg")).unwrap();
+    assert!(
+        power.contains("frozen runs per policy (log scale)"),
+        "{power}"
+    );
+    for label in [">1<", ">2<", ">4<", ">C1<", ">C6<"] {
+        assert!(power.contains(label), "power.svg lacks {label}");
+    }
+    let png = std::fs::read(dir.join("figures/power.png")).unwrap();
+    assert!(
+        png.starts_with(b"\x89PNG"),
+        "figures/power.png is not a PNG"
+    );
     let h = header(&dir.join("effects.csv"));
     assert_eq!(h[0], "trial");
     for col in [

@@ -27,6 +27,7 @@
 //! Adding a measure to [`Measure::ALL`](crate::Measure::ALL) adds its columns to every file
 //! and reader here; nothing else lists them.
 
+pub mod checkpoints;
 mod common;
 mod contents;
 pub mod moves;
