@@ -159,28 +159,170 @@ pub fn rollout_lanes_on(
     moves: u64,
     mut record: impl FnMut(usize, &LaneMoves<'_>),
 ) {
-    assert!(isa.available(), "this CPU lacks {}", isa.name());
-    let consts = world.lane_consts();
-    let series = world.uses_series();
-    let both = world.params().forward_stop == ForwardStop::Both;
-    let mut start = world.clone();
-    start.set_pose(world.params().start_pose());
-    let mut lanes = Box::new(Lanes {
-        x: [start.pose().x; LANES],
-        y: [start.pose().y; LANES],
-        heading: [start.pose().heading; LANES],
-        cos: [start.cos_sin().0; LANES],
-        sin: [start.cos_sin().1; LANES],
-        state: [0; LANES],
-        table: [RAND; LANES * 16],
-        world: [[0; LANES]; 4],
-        agent: [[0; LANES]; 4],
-        action: [0; LANES],
-        reward: [0.0; LANES],
-    });
-    let fresh = lanes.clone();
+    let setup = Setup::new(isa, world);
+    let mut lanes = setup.fresh.clone();
     for (b, batch) in runs.chunks(LANES).enumerate() {
-        lanes.clone_from(&fresh);
+        setup.load(&mut lanes, batch);
+        let first = b * LANES;
+        let count = batch.len();
+        setup.run(&mut lanes, moves, &mut |t, l: &Step<'_>| {
+            record(first, &l.moves(t, count));
+        });
+    }
+}
+
+/// What one run of [`rollout_lanes_tally`] adds up, move by move, inside the kernel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunTally {
+    /// How often each state-action pair was met, at `state * 5 + action` (the state before
+    /// the move, the action in [`crate::Action`] order).
+    pub pairs: [u64; SensorState::COUNT * 5],
+    /// How often the move's reward fell in each bin of the caller's binning.
+    pub bins: [u64; TALLY_BINS],
+    /// The sum of the run's rewards, added in move order from `0.0` (as a scalar loop over
+    /// the moves adds them, so bit for bit the same sum).
+    pub total_reward: f64,
+}
+
+/// The most reward bins [`rollout_lanes_tally`] counts.
+pub const TALLY_BINS: usize = 16;
+
+/// Per-lane tallies of a batch.
+#[derive(Clone)]
+struct Tallies {
+    pairs: [[u64; SensorState::COUNT * 5]; LANES],
+    bins: [[u64; TALLY_BINS]; LANES],
+    total: [f64; LANES],
+}
+
+/// Runs every run of `runs` like [`rollout_lanes`], but instead of reporting each move adds
+/// up each run's state-action pair counts, reward bins (`bin(reward)`, which must be below
+/// [`TALLY_BINS`]; larger values count in the last bin) and total reward inside the lane
+/// loop, then calls `each(i, tally)` once per run `i` of `runs`, in order.
+///
+/// # Panics
+///
+/// If a policy is not over the robot's 16 states.
+pub fn rollout_lanes_tally(
+    world: &RobotWorld,
+    runs: &[LaneRun<'_>],
+    moves: u64,
+    bin: impl Fn(f64) -> usize,
+    mut each: impl FnMut(usize, &RunTally),
+) {
+    let setup = Setup::new(Isa::detect(), world);
+    let mut lanes = setup.fresh.clone();
+    let empty = Box::new(Tallies {
+        pairs: [[0; SensorState::COUNT * 5]; LANES],
+        bins: [[0; TALLY_BINS]; LANES],
+        total: [0.0; LANES],
+    });
+    let mut tallies = empty.clone();
+    let mut out = RunTally {
+        pairs: [0; SensorState::COUNT * 5],
+        bins: [0; TALLY_BINS],
+        total_reward: 0.0,
+    };
+    for (b, batch) in runs.chunks(LANES).enumerate() {
+        setup.load(&mut lanes, batch);
+        tallies.clone_from(&empty);
+        setup.run(
+            &mut lanes,
+            moves,
+            &mut Tallier {
+                tallies: &mut tallies,
+                bin: &bin,
+            },
+        );
+        for i in 0..batch.len() {
+            out.pairs = tallies.pairs[i];
+            out.bins = tallies.bins[i];
+            out.total_reward = tallies.total[i];
+            each(b * LANES + i, &out);
+        }
+    }
+}
+
+/// What the lane loop does after each move.
+trait Record {
+    fn step(&mut self, t: u64, step: &Step<'_>);
+}
+
+impl<F: FnMut(u64, &Step<'_>)> Record for F {
+    #[inline(always)]
+    fn step(&mut self, t: u64, step: &Step<'_>) {
+        self(t, step)
+    }
+}
+
+/// Adds every lane's move to its tallies, inlined into the lane loop.
+struct Tallier<'a, B> {
+    tallies: &'a mut Tallies,
+    bin: &'a B,
+}
+
+impl<B: Fn(f64) -> usize> Record for Tallier<'_, B> {
+    #[inline(always)]
+    fn step(&mut self, _: u64, step: &Step<'_>) {
+        let (states, actions, rewards) =
+            (&step.before.state, &step.lanes.action, &step.lanes.reward);
+        let tl = &mut *self.tallies;
+        for (total, reward) in tl.total.iter_mut().zip(rewards) {
+            *total += reward;
+        }
+        let mut pair = [0usize; LANES];
+        let mut bin = [0usize; LANES];
+        for i in 0..LANES {
+            pair[i] = (states[i] & 15) as usize * 5 + (actions[i] as usize).min(4);
+            bin[i] = (self.bin)(rewards[i]).min(TALLY_BINS - 1);
+        }
+        for i in 0..LANES {
+            tl.pairs[i][pair[i]] += 1;
+            tl.bins[i][bin[i]] += 1;
+        }
+    }
+}
+
+/// What every batch of a world shares: the constants, the flags, the lanes at the start.
+struct Setup {
+    isa: Isa,
+    consts: Consts,
+    series: bool,
+    both: bool,
+    fresh: Box<Lanes>,
+}
+
+impl Setup {
+    fn new(isa: Isa, world: &RobotWorld) -> Setup {
+        assert!(isa.available(), "this CPU lacks {}", isa.name());
+        let mut start = world.clone();
+        start.set_pose(world.params().start_pose());
+        let fresh = Box::new(Lanes {
+            x: [start.pose().x; LANES],
+            y: [start.pose().y; LANES],
+            heading: [start.pose().heading; LANES],
+            cos: [start.cos_sin().0; LANES],
+            sin: [start.cos_sin().1; LANES],
+            state: [0; LANES],
+            table: [RAND; LANES * 16],
+            world: [[0; LANES]; 4],
+            agent: [[0; LANES]; 4],
+            action: [0; LANES],
+            reward: [0.0; LANES],
+        });
+        Setup {
+            isa,
+            consts: world.lane_consts(),
+            series: world.uses_series(),
+            both: world.params().forward_stop == ForwardStop::Both,
+            fresh,
+        }
+    }
+
+    /// Resets `lanes` to the start with the policies and streams of `batch` (at most
+    /// [`LANES`] runs).
+    fn load(&self, lanes: &mut Lanes, batch: &[LaneRun<'_>]) {
+        lanes.clone_from(&self.fresh);
         for i in 0..LANES {
             // Padding lanes repeat the batch's first run; their moves are not reported.
             let run = batch.get(i).unwrap_or(&batch[0]);
@@ -199,18 +341,18 @@ pub fn rollout_lanes_on(
                 lanes.agent[w][i] = word;
             }
         }
-        let first = b * LANES;
-        let count = batch.len();
+    }
+
+    /// Every move of the loaded batch.
+    fn run(&self, lanes: &mut Lanes, moves: u64, record: &mut impl Record) {
         dispatch(
-            isa,
-            &consts,
-            series,
-            both,
-            &mut lanes,
+            self.isa,
+            &self.consts,
+            self.series,
+            self.both,
+            lanes,
             moves,
-            &mut |t, l| {
-                record(first, &l.moves(t, count));
-            },
+            record,
         );
     }
 }
@@ -258,7 +400,7 @@ fn run_batch(
     both: bool,
     l: &mut Lanes,
     moves: u64,
-    record: &mut dyn FnMut(u64, &Step<'_>),
+    record: &mut impl Record,
 ) {
     kernel::read_all(k, l);
     let (mut u, mut e, mut sin_e, mut cos_e) =
@@ -274,7 +416,7 @@ fn run_batch(
         kernel::draw(k, l, &mut u, &mut e);
         kernel::sin_cos(series, &e, &mut sin_e, &mut cos_e);
         kernel::apply(k, both, l, &u, &e, &sin_e, &cos_e);
-        record(
+        record.step(
             t,
             &Step {
                 before: &before,
@@ -285,22 +427,22 @@ fn run_batch(
 }
 
 /// [`run_batch`] compiled for `isa`, with `series` and `both` as constants.
-fn dispatch(
+fn dispatch<R: Record>(
     isa: Isa,
     k: &Consts,
     series: bool,
     both: bool,
     l: &mut Lanes,
     moves: u64,
-    record: &mut dyn FnMut(u64, &Step<'_>),
+    record: &mut R,
 ) {
     macro_rules! by_flags {
         ($f:ident) => {
             match (series, both) {
-                (true, false) => $f::<true, false>(k, l, moves, record),
-                (true, true) => $f::<true, true>(k, l, moves, record),
-                (false, false) => $f::<false, false>(k, l, moves, record),
-                (false, true) => $f::<false, true>(k, l, moves, record),
+                (true, false) => $f::<true, false, R>(k, l, moves, record),
+                (true, true) => $f::<true, true, R>(k, l, moves, record),
+                (false, false) => $f::<false, false, R>(k, l, moves, record),
+                (false, true) => $f::<false, true, R>(k, l, moves, record),
             }
         };
     }
@@ -316,33 +458,33 @@ fn dispatch(
     }
 }
 
-fn baseline<const SERIES: bool, const BOTH: bool>(
+fn baseline<const SERIES: bool, const BOTH: bool, R: Record>(
     k: &Consts,
     l: &mut Lanes,
     moves: u64,
-    record: &mut dyn FnMut(u64, &Step<'_>),
+    record: &mut R,
 ) {
     run_batch(k, SERIES, BOTH, l, moves, record)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-fn avx2<const SERIES: bool, const BOTH: bool>(
+fn avx2<const SERIES: bool, const BOTH: bool, R: Record>(
     k: &Consts,
     l: &mut Lanes,
     moves: u64,
-    record: &mut dyn FnMut(u64, &Step<'_>),
+    record: &mut R,
 ) {
     run_batch(k, SERIES, BOTH, l, moves, record)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx512bw")]
-fn avx512<const SERIES: bool, const BOTH: bool>(
+fn avx512<const SERIES: bool, const BOTH: bool, R: Record>(
     k: &Consts,
     l: &mut Lanes,
     moves: u64,
-    record: &mut dyn FnMut(u64, &Step<'_>),
+    record: &mut R,
 ) {
     run_batch(k, SERIES, BOTH, l, moves, record)
 }

@@ -1,7 +1,9 @@
 //! The lane kernel against the scalar kernel (its oracle): every move of every run, bit for
 //! bit, on every instruction set this CPU has, for random configurations and policies.
 
-use entrobot_sim::lanes::{Isa, LANES, LaneRun, rollout_lanes_on};
+use entrobot_sim::lanes::{
+    Isa, LANES, LaneRun, RunTally, TALLY_BINS, rollout_lanes_on, rollout_lanes_tally,
+};
 use entrobot_sim::{
     ForwardStop, Policy, Pose, RobotWorld, RolloutStep, WorldParams, rollout, stream_seed,
 };
@@ -92,6 +94,34 @@ fn check(params: &WorldParams, policies: &[Policy], seed: u64, n_runs: usize, mo
             }
             assert_eq!(w.len(), g.len());
         }
+    }
+    // The tallies of the lane loop are the counts and in-order sums of the scalar moves.
+    let bin = |r: f64| (r * 1.7) as usize;
+    let mut got = Vec::new();
+    rollout_lanes_tally(&world, &runs, moves, bin, |i, t| {
+        assert_eq!(i, got.len());
+        got.push(t.clone());
+    });
+    assert_eq!(got.len(), runs.len());
+    for (r, (w, g)) in want.iter().zip(&got).enumerate() {
+        let mut t = RunTally {
+            pairs: [0; 80],
+            bins: [0; TALLY_BINS],
+            total_reward: 0.0,
+        };
+        for &(_, _, _, state, action, reward) in w {
+            let reward = f64::from_bits(reward);
+            t.pairs[state * 5 + action] += 1;
+            t.bins[bin(reward).min(TALLY_BINS - 1)] += 1;
+            t.total_reward += reward;
+        }
+        assert_eq!(t.pairs, g.pairs, "run {r} pairs");
+        assert_eq!(t.bins, g.bins, "run {r} bins");
+        assert_eq!(
+            t.total_reward.to_bits(),
+            g.total_reward.to_bits(),
+            "run {r} total"
+        );
     }
 }
 
