@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use entrobot_sim::lanes::{LANES, LaneRun, rollout_lanes};
+use entrobot_sim::lanes::{LANES, LaneRun, rollout_lanes, rollout_lanes_tally};
 use entrobot_sim::{
     AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
     RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
@@ -245,6 +245,24 @@ pub fn evaluate_and_record(
             RunCounts::default()
         }
     };
+    if !sequences && !trajectories {
+        // Counts and totals only: tallied inside the lane loop, no call per move.
+        let counts: Vec<RunCounts> = items
+            .par_chunks(LANES)
+            .flat_map_iter(|chunk| {
+                let mut counts = Vec::with_capacity(chunk.len());
+                rollout_lanes_tally(&world, chunk, moves, RunCounts::tally_bin, |_, t| {
+                    counts.push(RunCounts::from_tally(t))
+                });
+                counts
+            })
+            .collect();
+        let evaluations = counts
+            .chunks(runs as usize)
+            .map(policy_evaluation)
+            .collect();
+        return (evaluations, vec![Vec::new(); policies.len()]);
+    }
     type Batch = (Vec<RunCounts>, Vec<Vec<RolloutStep<Pose>>>);
     let batches: Vec<Batch> = items
         .par_chunks(LANES)
@@ -288,27 +306,30 @@ pub fn evaluate_and_record(
     }
     let evaluations = counts
         .chunks(runs as usize)
-        .map(|chunk| {
-            let mut state_counts = [0u64; SensorState::COUNT];
-            for c in chunk {
-                for (t, x) in state_counts.iter_mut().zip(c.states()) {
-                    *t += x;
-                }
-            }
-            PolicyEvaluation {
-                runs: chunk.iter().map(RunCounts::measures).collect(),
-                sequences: chunk
-                    .iter()
-                    .filter_map(RunCounts::sequence_measures)
-                    .collect(),
-                state_counts,
-            }
-        })
+        .map(policy_evaluation)
         .collect();
     if !trajectories {
         paths = vec![Vec::new(); policies.len()];
     }
     (evaluations, paths)
+}
+
+/// The evaluation of one policy from the counts of its runs (in run order).
+fn policy_evaluation(chunk: &[RunCounts]) -> PolicyEvaluation {
+    let mut state_counts = [0u64; SensorState::COUNT];
+    for c in chunk {
+        for (t, x) in state_counts.iter_mut().zip(c.states()) {
+            *t += x;
+        }
+    }
+    PolicyEvaluation {
+        runs: chunk.iter().map(RunCounts::measures).collect(),
+        sequences: chunk
+            .iter()
+            .filter_map(RunCounts::sequence_measures)
+            .collect(),
+        state_counts,
+    }
 }
 
 /// One evaluated policy of a reproduction.
@@ -374,6 +395,17 @@ pub fn reproduce(config: &ExperimentConfig, trial: u64) -> Reproduction {
 /// measures only if `trajectories` (a study needs neither: its policies then have empty
 /// trajectories and sequence measures; every other result is the same).
 pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool) -> Reproduction {
+    reproduce_inner(config, trial, trajectories, true)
+}
+
+/// [`reproduce_with`], with the findings' evidence texts empty unless `explain` (a study
+/// keeps only whether each finding holds).
+pub(crate) fn reproduce_inner(
+    config: &ExperimentConfig,
+    trial: u64,
+    trajectories: bool,
+    explain: bool,
+) -> Reproduction {
     let t0 = Instant::now();
     let learning = learning_trial(config, trial);
     let t1 = Instant::now();
@@ -396,7 +428,7 @@ pub fn reproduce_with(config: &ExperimentConfig, trial: u64, trajectories: bool)
         })
         .collect();
     let points: Vec<PolicyPoint> = policies.iter().map(EvaluatedPolicy::point).collect();
-    let findings = findings::decide(&points);
+    let findings = findings::decide_with(&points, explain);
     let t2 = Instant::now();
     Reproduction {
         config: config.clone(),

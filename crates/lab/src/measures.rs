@@ -3,6 +3,7 @@
 //! nowhere else.
 
 use entrobot_info::plugin_entropy;
+use entrobot_sim::lanes::RunTally;
 use entrobot_sim::{Action, Policy, SensorState};
 
 /// A binning of the continuous reward.
@@ -36,8 +37,8 @@ impl RewardBinning {
     /// The R2 bin of `r`: `⌈r⌉` for `0 ≤ r ≤ 9`, 10 above. R2 is the finest binning; R0 and
     /// R1 are coarsenings of it ([`RewardBinning::coarsen`]), so counting R2 bins is enough
     /// to know every binning's counts.
-    #[inline]
-    fn finest_bin(r: f64) -> usize {
+    #[inline(always)]
+    pub(crate) fn finest_bin(r: f64) -> usize {
         if r <= 0.0 {
             0
         } else if r > 9.0 {
@@ -262,6 +263,28 @@ impl RunCounts {
             s.push(state as u8);
             a.push(action as u8);
         }
+    }
+
+    /// The counts of a run the lane kernel tallied ([`rollout_lanes_tally`] with
+    /// [`RewardBinning`]'s R2 bins): the same counts and total as pushing its moves one by
+    /// one.
+    ///
+    /// [`rollout_lanes_tally`]: entrobot_sim::lanes::rollout_lanes_tally
+    pub fn from_tally(t: &RunTally) -> RunCounts {
+        RunCounts {
+            pairs: t.pairs,
+            r2: std::array::from_fn(|b| t.bins[b]),
+            total_reward: t.total_reward,
+            sequences: None,
+        }
+    }
+
+    /// The R2 bin of a reward, for [`rollout_lanes_tally`].
+    ///
+    /// [`rollout_lanes_tally`]: entrobot_sim::lanes::rollout_lanes_tally
+    #[inline(always)]
+    pub fn tally_bin(reward: f64) -> usize {
+        RewardBinning::finest_bin(reward)
     }
 
     /// Empty counts that also keep the sequences of up to `moves` moves (more grow them).
