@@ -163,11 +163,7 @@ enum Runs {
 /// (`None`: does not apply). At `r` = the runs per policy this is the trial's own findings.
 pub fn findings_at(policies: &[PolicyRuns], r: usize) -> [Option<bool>; 7] {
     let points: Vec<PolicyPoint> = policies.iter().map(|p| p.point_at(r)).collect();
-    let mut out = [None; 7];
-    for (slot, f) in out.iter_mut().zip(findings::decide(&points)) {
-        *slot = f.holds;
-    }
-    out
+    findings::holds(&points)
 }
 
 /// The findings at every rung of `ladder` below `n` (the rung `n` is the trial's own

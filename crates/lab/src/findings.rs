@@ -97,7 +97,20 @@ fn extreme(policies: &[PolicyPoint], m: Measure, min: bool) -> usize {
     best
 }
 
-fn rebound(policies: &[PolicyPoint], m: Measure, id: &'static str, claim: &'static str) -> Finding {
+/// `format!` when `$explain`, else an empty string (a study decides findings for every
+/// trial and rung and never shows their evidence).
+macro_rules! text {
+    ($explain:expr, $($arg:tt)*) => {
+        if $explain { format!($($arg)*) } else { String::new() }
+    };
+}
+
+fn rebound(
+    policies: &[PolicyPoint],
+    m: Measure,
+    (id, claim): (&'static str, &'static str),
+    explain: bool,
+) -> Finding {
     let lo = extreme(policies, m, true);
     let at_min = &policies[lo];
     match policies[lo + 1..].iter().find(|p| higher(p, at_min, m)) {
@@ -105,13 +118,22 @@ fn rebound(policies: &[PolicyPoint], m: Measure, id: &'static str, claim: &'stat
             id,
             claim,
             true,
-            format!("lowest {}; higher later: {}", show(at_min, m), show(j, m)),
+            text!(
+                explain,
+                "lowest {}; higher later: {}",
+                show(at_min, m),
+                show(j, m)
+            ),
         ),
         None => finding(
             id,
             claim,
             false,
-            format!("lowest {}; no later policy is higher", show(at_min, m)),
+            text!(
+                explain,
+                "lowest {}; no later policy is higher",
+                show(at_min, m)
+            ),
         ),
     }
 }
@@ -119,6 +141,21 @@ fn rebound(policies: &[PolicyPoint], m: Measure, id: &'static str, claim: &'stat
 /// Decides C1, C2s, C2a, C3, C4, C5 and C6 for one trial's policies `1 … K`, in history
 /// order (at least one).
 pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
+    decide_with(policies, true)
+}
+
+/// Whether each finding of [`decide`] holds (`None` where it does not apply), in its order,
+/// without building the evidence texts.
+pub fn holds(policies: &[PolicyPoint]) -> [Option<bool>; 7] {
+    let mut out = [None; 7];
+    for (slot, f) in out.iter_mut().zip(decide_with(policies, false)) {
+        *slot = f.holds;
+    }
+    out
+}
+
+/// [`decide`], with empty evidence unless `explain`.
+pub(crate) fn decide_with(policies: &[PolicyPoint], explain: bool) -> Vec<Finding> {
     assert!(!policies.is_empty(), "a trial has at least one policy");
     let first = &policies[0];
     let last = policies.last().expect("non-empty");
@@ -135,7 +172,8 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
                 "C1",
                 C1,
                 true,
-                format!(
+                text!(
+                    explain,
                     "{} < {}; {} < {}",
                     show(k, hs),
                     show(first, hs),
@@ -147,7 +185,8 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
                 "C1",
                 C1,
                 false,
-                format!(
+                text!(
+                    explain,
                     "no policy lowers both below {}, {}",
                     show(first, hs),
                     show(first, ha)
@@ -159,14 +198,20 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
     out.push(rebound(
         policies,
         hs,
-        "C2s",
-        "state entropy rebounds: a policy after the one of lowest H(S) has higher H(S)",
+        (
+            "C2s",
+            "state entropy rebounds: a policy after the one of lowest H(S) has higher H(S)",
+        ),
+        explain,
     ));
     out.push(rebound(
         policies,
         ha,
-        "C2a",
-        "action entropy rebounds: a policy after the one of lowest H(A) has higher H(A)",
+        (
+            "C2a",
+            "action entropy rebounds: a policy after the one of lowest H(A) has higher H(A)",
+        ),
+        explain,
     ));
 
     const C3: &str = "reward peaks before the end: the policy of highest total reward is not the final one, and its reward is higher than the final policy's";
@@ -177,7 +222,12 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
         "C3",
         C3,
         holds,
-        format!("highest {}; final {}", show(top, tr), show(last, tr)),
+        text!(
+            explain,
+            "highest {}; final {}",
+            show(top, tr),
+            show(last, tr)
+        ),
     ));
 
     const C4: &str = "the binning decides the direction: H(R0) is lower and H(R2) higher at the final policy than at policy 1";
@@ -187,7 +237,8 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
         "C4",
         C4,
         holds,
-        format!(
+        text!(
+            explain,
             "{} vs {}; {} vs {}",
             show(last, r0),
             show(first, r0),
@@ -208,14 +259,16 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
         .find(|p| gap(p) > 0.05 + 2.0 * p.se(ha));
     let final_off = gap(last) > 0.1 + 2.0 * last.se(ha);
     let early_text = match worst_early {
-        Some(p) => format!(
+        Some(p) => text!(
+            explain,
             "policy {} (adopted at move {}) is off by {:.4} (> {:.4})",
             p.number,
             p.first_move,
             gap(p),
             0.05 + 2.0 * p.se(ha)
         ),
-        None => format!(
+        None => text!(
+            explain,
             "{} early policies within their bounds (largest gap {:.4})",
             early.len(),
             early.iter().map(|p| gap(p)).fold(0.0, f64::max)
@@ -225,7 +278,7 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
         "C5",
         C5,
         worst_early.is_none() && final_off,
-        format!(
+        text!(explain,
             "{early_text}; final policy {}: observed H(A) {:.4}, predicted {:.4}, gap {:.4} vs bound {:.4}",
             last.number,
             last.mean(ha),
@@ -255,7 +308,8 @@ pub fn decide(policies: &[PolicyPoint]) -> Vec<Finding> {
                 "C6",
                 C6,
                 lower(k, j, tr) && higher(k, j, hs),
-                format!(
+                text!(
+                    explain,
                     "{} -> {}; {} -> {}",
                     show(j, tr),
                     show(k, tr),

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use super::{Job, Shard, StudyError};
 use crate::config::ExperimentConfig;
 use crate::effects::{EFFECT_COUNT, Effect, PolicyRuns, power_findings, trial_effects};
-use crate::experiment::reproduce_with;
+use crate::experiment::reproduce_inner;
 use crate::measures::Measure;
 
 /// The records file of a study, sweep or shard directory.
@@ -71,7 +71,7 @@ impl TrialRecord {
         trial: u64,
         ladder: &[u64],
     ) -> TrialRecord {
-        let rep = reproduce_with(config, trial, false);
+        let rep = reproduce_inner(config, trial, false, false);
         let runs: Vec<PolicyRuns> = rep.policies.iter().map(PolicyRuns::of).collect();
         let power = power_findings(&runs, ladder, config.evaluation.runs);
         let effects = trial_effects(&runs);
