@@ -4,7 +4,7 @@
 //! consecutive windows hit the same bin). Compiled twice — baseline and AVX2 — and chosen at run
 //! time.
 
-use crate::kernel::window::{CHUNK, Comp, Var, chunks, with_run};
+use crate::kernel::window::{CHUNK, Comp, Var, chunks, n_windows, with_run};
 use crate::symbol::VarRuns;
 
 /// An unsigned code type for the dense kernel.
@@ -86,17 +86,27 @@ const PACK_LIMIT: usize = 1 << 14;
 /// Largest table (entries) for strided blocks.
 const STRIDE_LIMIT: usize = 1 << 14;
 
+/// Series with fewer windows than this are counted in one plain table: interleaved copies
+/// and tuple tables pay off only over many windows (a 200-move run would spend more time
+/// clearing and flushing them than counting).
+const SHORT_SERIES: usize = 1 << 12;
+
 impl Hist {
-    fn new(space: usize) -> Self {
+    /// Tables for `space` codes; `short` for a few windows ([`SHORT_SERIES`]).
+    fn new(space: usize, short: bool) -> Self {
         let size = space.next_power_of_two().max(1);
-        let copies = if size <= 1 << 10 {
+        let copies = if short {
+            1
+        } else if size <= 1 << 10 {
             8
         } else if size <= 1 << 14 {
             4
         } else {
             1
         };
-        let tuple = if space.checked_pow(3).is_some_and(|v| v <= PACK_LIMIT) {
+        let tuple = if short {
+            1
+        } else if space.checked_pow(3).is_some_and(|v| v <= PACK_LIMIT) {
             3
         } else if space.checked_mul(space).is_some_and(|v| v <= PACK_LIMIT) {
             2
@@ -238,7 +248,8 @@ fn spill(narrow: &mut [u16], wide: &mut [u64]) {
 
 #[inline(always)]
 fn body<C: Code>(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) -> Vec<u64> {
-    let mut hist = Hist::new(space);
+    let short = (n_windows(&vars[0], span) as usize) < SHORT_SERIES;
+    let mut hist = Hist::new(space, short);
     // One long block of one variable: build codes by doubling (log2 L passes instead of L).
     let doubling = match comps {
         [c] if c.len >= 4 && c.offset == 0 && span == c.len => Some(*c),
@@ -258,7 +269,7 @@ fn body<C: Code>(vars: &[Var<'_>], comps: &[Comp], span: usize, space: usize) ->
                 })
                 .all(|ok| ok);
         let total: usize = comps.iter().map(|c| c.len).sum();
-        (contiguous && total == span && doubling.is_none()).then_some(total)
+        (contiguous && total == span && doubling.is_none() && !short).then_some(total)
     };
     if let Some(l) = block_len {
         let b = vars[comps[0].var].base as usize;
