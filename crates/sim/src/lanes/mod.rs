@@ -187,13 +187,18 @@ pub struct RunTally {
 /// The most reward bins [`rollout_lanes_tally`] counts.
 pub const TALLY_BINS: usize = 16;
 
-/// Per-lane tallies of a batch.
+/// Per-lane tallies of a batch, each lane's already in the form it is reported in.
 #[derive(Clone)]
 struct Tallies {
-    pairs: [[u64; SensorState::COUNT * 5]; LANES],
-    bins: [[u64; TALLY_BINS]; LANES],
-    total: [f64; LANES],
+    runs: [RunTally; LANES],
 }
+
+/// A tally of no moves.
+const EMPTY_TALLY: RunTally = RunTally {
+    pairs: [0; SensorState::COUNT * 5],
+    bins: [0; TALLY_BINS],
+    total_reward: 0.0,
+};
 
 /// Runs every run of `runs` like [`rollout_lanes`], but instead of reporting each move adds
 /// up each run's state-action pair counts, reward bins (`bin(reward)`, which must be below
@@ -212,20 +217,12 @@ pub fn rollout_lanes_tally(
 ) {
     let setup = Setup::new(Isa::detect(), world);
     let mut lanes = setup.fresh.clone();
-    let empty = Box::new(Tallies {
-        pairs: [[0; SensorState::COUNT * 5]; LANES],
-        bins: [[0; TALLY_BINS]; LANES],
-        total: [0.0; LANES],
+    let mut tallies = Box::new(Tallies {
+        runs: [EMPTY_TALLY; LANES],
     });
-    let mut tallies = empty.clone();
-    let mut out = RunTally {
-        pairs: [0; SensorState::COUNT * 5],
-        bins: [0; TALLY_BINS],
-        total_reward: 0.0,
-    };
     for (b, batch) in runs.chunks(LANES).enumerate() {
         setup.load(&mut lanes, batch);
-        tallies.clone_from(&empty);
+        tallies.runs.fill(EMPTY_TALLY);
         setup.run(
             &mut lanes,
             moves,
@@ -234,11 +231,8 @@ pub fn rollout_lanes_tally(
                 bin: &bin,
             },
         );
-        for i in 0..batch.len() {
-            out.pairs = tallies.pairs[i];
-            out.bins = tallies.bins[i];
-            out.total_reward = tallies.total[i];
-            each(b * LANES + i, &out);
+        for (i, tally) in tallies.runs[..batch.len()].iter().enumerate() {
+            each(b * LANES + i, tally);
         }
     }
 }
@@ -267,8 +261,8 @@ impl<B: Fn(f64) -> usize> Record for Tallier<'_, B> {
         let (states, actions, rewards) =
             (&step.before.state, &step.lanes.action, &step.lanes.reward);
         let tl = &mut *self.tallies;
-        for (total, reward) in tl.total.iter_mut().zip(rewards) {
-            *total += reward;
+        for (run, reward) in tl.runs.iter_mut().zip(rewards) {
+            run.total_reward += reward;
         }
         let mut pair = [0usize; LANES];
         let mut bin = [0usize; LANES];
@@ -276,9 +270,9 @@ impl<B: Fn(f64) -> usize> Record for Tallier<'_, B> {
             pair[i] = (states[i] & 15) as usize * 5 + (actions[i] as usize).min(4);
             bin[i] = (self.bin)(rewards[i]).min(TALLY_BINS - 1);
         }
-        for i in 0..LANES {
-            tl.pairs[i][pair[i]] += 1;
-            tl.bins[i][bin[i]] += 1;
+        for (i, run) in tl.runs.iter_mut().enumerate() {
+            run.pairs[pair[i]] += 1;
+            run.bins[bin[i]] += 1;
         }
     }
 }
