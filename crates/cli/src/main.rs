@@ -296,6 +296,7 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
 fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let config = a.config.load(&[&a.seed, &a.runs, &a.learner])?;
     check_out_dir(&a.out)?;
+    check_config_outside(a.config.config.as_deref(), &a.out)?;
     let rep = reproduce(&config, a.trial);
     if !a.json {
         print_reproduction(&rep, a.wide, out)?;
@@ -380,6 +381,22 @@ fn check_out_dir(dir: &Path) -> Result<()> {
             dir.display()
         ),
     }
+}
+
+/// Refuses a `--config` file inside `--out`: the earlier result there is replaced whole, and
+/// the configuration with it.
+fn check_config_outside(config: Option<&Path>, dir: &Path) -> Result<()> {
+    if let Some(config) = config
+        && let (Ok(c), Ok(d)) = (std::fs::canonicalize(config), std::fs::canonicalize(dir))
+        && c.starts_with(&d)
+    {
+        anyhow::bail!(
+            "--config {} is inside --out {}, which reproduce replaces as a whole: move the configuration out of it or choose another --out",
+            config.display(),
+            dir.display()
+        );
+    }
+    Ok(())
 }
 
 /// Whether `dir` holds an earlier result of `reproduce` (which a new one replaces whole).

@@ -40,6 +40,32 @@ fn check_dir(dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Refuses an output `file` that is one of the files of the results directory `dir` replay
+/// reads from (`learning.csv`, `manifest.json`, …) — anything existing in `dir` or below it
+/// but a replay page (`replay*.html`), however the path spells it (`..`, symbolic links).
+fn check_not_input(dir: &Path, file: &Path) -> Result<()> {
+    let (Ok(dir_c), Ok(file_c)) = (std::fs::canonicalize(dir), std::fs::canonicalize(file)) else {
+        // A file that does not exist yet is no input.
+        return Ok(());
+    };
+    let name = file_c
+        .file_name()
+        .and_then(|n| n.to_str())
+        .unwrap_or_default();
+    let replay_page = file_c.parent() == Some(dir_c.as_path())
+        && name.starts_with("replay")
+        && name.ends_with(".html");
+    if file_c.starts_with(&dir_c) && !replay_page {
+        bail!(
+            "--out {}: is one of the inputs of replay (a file of the results directory {}); write the replay to a new file (such as {}/replay.html); nothing was written",
+            file.display(),
+            dir.display(),
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
 /// Stages `files` (paths relative to `dir`) and renames them all into place, or none of them.
 fn write_files(dir: &Path, files: &[(PathBuf, Vec<u8>)]) -> Result<()> {
     let mut tx = Transaction::into_dir(dir)?;
@@ -94,6 +120,7 @@ pub fn cmd_replay(a: ReplayArgs, out: &mut dyn Write) -> Result<()> {
     if file.is_dir() {
         bail!("--out {}: is a directory", file.display());
     }
+    check_not_input(&a.dir, &file)?;
     let results = Results::read(&a.dir)?;
     let html = entrobot_report::replay::replay_html(&results, source)?;
     let parent = match file.parent() {

@@ -322,6 +322,9 @@ fn execute(
             command(held)
         );
     }
+    if let Some(w) = prepared.warning() {
+        eprintln!("{w}");
+    }
     let shard = prepared.header().shard;
     // No more threads than trials left: an idle thread only costs its start-up.
     let left = shard.len().saturating_sub(prepared.done()).max(1);
@@ -337,7 +340,8 @@ fn execute(
     let outcome = pool.install(|| study::run_units(&mut prepared, &opts))?;
     progress.finish();
     let dir = prepared.dir().to_path_buf();
-    drop(prepared);
+    // The records file closes; the directory stays locked until its derived files are in.
+    let _lock = prepared.into_lock();
     if let Outcome::Interrupted { done, total } = outcome {
         eprintln!(
             "interrupted: {done} of {total} trials are recorded in {}; finish with: entrobot {label} --resume {}",

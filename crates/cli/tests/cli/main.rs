@@ -8,6 +8,7 @@ mod config;
 mod messages;
 mod reproduce;
 mod rough_edges;
+mod safety;
 mod study;
 
 use assert_cmd::Command;

@@ -339,10 +339,7 @@ fn damaged_records_are_named_never_used() {
         &["study", "--resume", s(&corrupt)],
         &[&format!("{}:5", records(&corrupt)), "corrupted"],
     );
-    refused(
-        &["study", "--resume", s(&truncated)],
-        &[&format!("{}:25", records(&truncated)), "truncated"],
-    );
+    // (A cut last line is a torn tail `--resume` drops: safety::a_torn_last_line_…)
     let out = tmp.path().join("m");
     refused(
         &["merge", s(&corrupt), "--out", s(&out)],

@@ -12,6 +12,8 @@
 //!   `summary.json`): names and columns, and typed readers.
 //! - [`table`]: the CSV reader both use, every error naming its file and line.
 //! - [`contents()`]: what an output directory holds, for the rule of `--out`.
+//! - [`DirLock`]: the exclusive lock (`DIR/.lock`) of the one process writing a study's,
+//!   sweep's or shard's directory.
 //! - [`Transaction`]: the one staging code of every command that writes (reproduce, report,
 //!   replay, study, sweep, merge).
 //!
@@ -29,6 +31,7 @@
 
 mod common;
 mod contents;
+mod lock;
 pub mod moves;
 pub mod read;
 pub mod reproduce;
@@ -38,6 +41,7 @@ pub mod table;
 
 pub use common::{Build, Invocation, MANIFEST, TOOL, WriteError};
 pub use contents::{Contents, contents, holds_reproduction};
+pub use lock::{DirLock, LockError};
 pub use read::ReproduceDir;
 pub use stage::{Transaction, remove_active_staging};
 pub use table::{ReadError, ReadProblem};

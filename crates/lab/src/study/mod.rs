@@ -69,6 +69,12 @@ impl StudyError {
     }
 }
 
+impl From<crate::results::LockError> for StudyError {
+    fn from(e: crate::results::LockError) -> Self {
+        StudyError::Message(e.to_string())
+    }
+}
+
 impl From<crate::results::WriteError> for StudyError {
     fn from(e: crate::results::WriteError) -> Self {
         StudyError::Message(e.to_string())

@@ -218,7 +218,7 @@ pub fn encode_line(value: &impl Serialize) -> String {
 /// follow each other from the shard's start. Any damage is an error naming the file and line.
 pub struct RecordsReader {
     path: String,
-    reader: BufReader<File>,
+    reader: BufReader<std::io::Take<File>>,
     line_no: u64,
     header: Header,
     next_unit: u64,
@@ -228,6 +228,11 @@ pub struct RecordsReader {
 impl RecordsReader {
     /// Opens `DIR/records.jsonl` and reads its header.
     pub fn open(dir: &Path) -> Result<RecordsReader, StudyError> {
+        Self::open_prefix(dir, u64::MAX)
+    }
+
+    /// Opens the first `len` bytes of `DIR/records.jsonl` and reads its header.
+    pub fn open_prefix(dir: &Path, len: u64) -> Result<RecordsReader, StudyError> {
         let file = dir.join(RECORDS_FILE);
         let path = file.display().to_string();
         let f = File::open(&file).map_err(|e| {
@@ -238,7 +243,7 @@ impl RecordsReader {
         })?;
         let mut r = RecordsReader {
             path,
-            reader: BufReader::new(f),
+            reader: BufReader::new(std::io::Read::take(f, len)),
             line_no: 0,
             header: Header {
                 format: String::new(),
@@ -281,7 +286,12 @@ impl RecordsReader {
         self.next_unit
     }
 
-    /// The byte length of the valid part read so far.
+    /// The lines read so far (the header included).
+    pub fn lines(&self) -> u64 {
+        self.line_no
+    }
+
+    /// The next line, checked.
     fn next_line(&mut self) -> Result<Option<String>, StudyError> {
         self.buf.clear();
         let n = self

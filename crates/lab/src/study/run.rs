@@ -11,7 +11,7 @@ use rayon::prelude::*;
 use super::derived::{Finished, io_err, stage_all, trial_moves};
 use super::record::{FORMAT, Header, RECORDS_FILE, RecordsReader, TrialRecord, encode_line};
 use super::{Job, Shard, StudyError};
-use crate::results::{Invocation, Transaction};
+use crate::results::{Contents, DirLock, Invocation, Transaction, contents};
 
 /// How a run proceeds.
 pub struct RunOptions<'a> {
@@ -44,6 +44,8 @@ pub struct Prepared {
     header: Header,
     next: u64,
     file: File,
+    lock: DirLock,
+    warning: Option<String>,
 }
 
 impl Prepared {
@@ -60,6 +62,17 @@ impl Prepared {
     /// The directory.
     pub fn dir(&self) -> &Path {
         &self.dir
+    }
+
+    /// What the user should know about the records as found (a torn last line dropped).
+    pub fn warning(&self) -> Option<&str> {
+        self.warning.as_deref()
+    }
+
+    /// Closes the records file and keeps the directory's lock, for writing the derived
+    /// files.
+    pub fn into_lock(self) -> DirLock {
+        self.lock
     }
 }
 
@@ -81,6 +94,7 @@ pub fn prepare_new(dir: &Path, job: Job, shard: Shard) -> Result<Prepared, Study
         )));
     }
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    let lock = DirLock::acquire(dir)?;
     let mut file = OpenOptions::new()
         .create_new(true)
         .append(true)
@@ -99,25 +113,73 @@ pub fn prepare_new(dir: &Path, job: Job, shard: Shard) -> Result<Prepared, Study
         next: header.shard.start,
         header,
         file,
+        lock,
+        warning: None,
     })
 }
 
-/// Reopens the run in `dir` after checking every recorded line; the next unit is the one
-/// after the last record.
+/// Reopens the run in `dir` (taking its lock) after checking every recorded line; the next
+/// unit is the one after the last record. A cut last line (no end of line: an append that
+/// never completed, as on a full disk) is a torn tail: once every line before it checks, it
+/// is dropped, with a [`Prepared::warning`] saying how many bytes; damage anywhere else is
+/// refused with nothing touched.
 pub fn prepare_resume(dir: &Path) -> Result<Prepared, StudyError> {
-    let mut reader = RecordsReader::open(dir)?;
-    while reader.next_record()?.is_some() {}
     let path = dir.join(RECORDS_FILE);
+    if !path.is_file() {
+        // Not a run: the reader says so, and nothing is created.
+        RecordsReader::open(dir)?;
+    }
+    let lock = DirLock::acquire(dir)?;
+    let (whole, len) = complete_len(&path).map_err(|e| io_err(&path, e))?;
+    let torn = len - whole;
+    let mut reader = RecordsReader::open_prefix(dir, whole)?;
+    while reader.next_record()?.is_some() {}
     let file = OpenOptions::new()
         .append(true)
         .open(&path)
         .map_err(|e| io_err(&path, e))?;
+    let warning = if torn > 0 {
+        file.set_len(whole)
+            .and_then(|()| file.sync_all())
+            .map_err(|e| io_err(&path, e))?;
+        Some(format!(
+            "warning: {}:{}: dropped a torn last line ({torn} bytes, no end of line: a write that never completed); resuming from unit {}",
+            path.display(),
+            reader.lines() + 1,
+            reader.next_unit()
+        ))
+    } else {
+        None
+    };
     Ok(Prepared {
         dir: dir.to_path_buf(),
         header: reader.header().clone(),
         next: reader.next_unit(),
         file,
+        lock,
+        warning,
     })
+}
+
+/// The length of `path` up to its last end of line, and its whole length (the same when it
+/// ends with one or holds none: a file with no complete line is left to the reader to refuse).
+fn complete_len(path: &Path) -> std::io::Result<(u64, u64)> {
+    use std::io::{Read, Seek, SeekFrom};
+    let mut f = File::open(path)?;
+    let len = f.metadata()?.len();
+    let mut end = len;
+    let mut buf = vec![0u8; 1 << 16];
+    while end > 0 {
+        let start = end.saturating_sub(buf.len() as u64);
+        let chunk = &mut buf[..(end - start) as usize];
+        f.seek(SeekFrom::Start(start))?;
+        f.read_exact(chunk)?;
+        if let Some(i) = chunk.iter().rposition(|&b| b == b'\n') {
+            return Ok((start + i as u64 + 1, len));
+        }
+        end = start;
+    }
+    Ok((len, len))
 }
 
 /// Runs the remaining units of `p` in blocks on the current rayon pool, appending each
@@ -181,6 +243,8 @@ pub struct Pending {
     /// What was staged.
     pub finished: Finished,
     tx: Transaction,
+    /// A merge's lock, staged as `.lock` and renamed into place with the directory.
+    _lock: Option<DirLock>,
 }
 
 impl Pending {
@@ -231,6 +295,23 @@ pub fn merge(
             out.display(),
             i.display()
         )));
+    }
+    // A merge never replaces what --out holds (a run's or shard's hours of work, a user's
+    // files): it writes a missing or empty directory only.
+    match contents(out) {
+        Contents::Missing | Contents::Empty => {}
+        Contents::NotADirectory => {
+            return Err(StudyError::new(format!(
+                "merge: --out {}: exists and is not a directory; nothing was written",
+                out.display()
+            )));
+        }
+        other => {
+            return Err(StudyError::new(format!(
+                "merge: --out {} holds {other}: merge writes only a missing or empty directory; choose another --out (nothing was written)",
+                out.display()
+            )));
+        }
     }
     write_results(inputs, out, invocation, true)
 }
@@ -326,7 +407,21 @@ fn write_results(
     } else {
         Transaction::into_dir(out)?
     };
+    // A merge's directory is locked from its first file: the lock file is staged with it
+    // (the OS lock follows the file through the rename).
+    let lock = if merging {
+        Some(DirLock::acquire_file(
+            out,
+            &tx.path().join(crate::results::study::LOCK),
+        )?)
+    } else {
+        None
+    };
     // On an error the transaction is dropped, and its staging directory with it.
     let finished = stage_all(&mut tx, readers, &job, shard, out, invocation, merging)?;
-    Ok(Pending { finished, tx })
+    Ok(Pending {
+        finished,
+        tx,
+        _lock: lock,
+    })
 }
