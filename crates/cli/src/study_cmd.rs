@@ -415,7 +415,7 @@ fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepar
 
 pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let prepared = match &a.resume {
-        Some(dir) => study::prepare_resume(dir),
+        Some(dir) => study::prepare_resume(dir, JobKind::Study),
         None => {
             // The study evaluates with the configuration's runs per policy (one number means
             // one thing everywhere: `reproduce` uses the same); --runs overrides.
@@ -432,7 +432,7 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
 
 pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let prepared = match (&a.resume, &a.plan) {
-        (Some(dir), _) => study::prepare_resume(dir),
+        (Some(dir), _) => study::prepare_resume(dir, JobKind::Sweep),
         (None, None) => bail!("give the sweep plan, or --resume DIR"),
         (None, Some(plan_path)) => {
             let text = std::fs::read_to_string(plan_path)

@@ -297,6 +297,14 @@ fn a_torn_last_line_is_dropped_by_resume_and_damage_elsewhere_is_refused() {
         "{err}"
     );
     same_files(&good, &torn, &STUDY_FILES);
+    // A study's torn tail resumed as a sweep: refused, nothing touched.
+    let cut = &text[..text.len() - 30];
+    let kind = with_records("kind", cut);
+    refused(&["sweep", "--resume", s(&kind)], &["holds a study"]);
+    assert_eq!(
+        std::fs::read_to_string(kind.join("records.jsonl")).unwrap(),
+        cut
+    );
     // A torn tail after a damaged line: refused, nothing touched.
     let mut lines: Vec<&str> = text.lines().collect();
     let changed = lines[4].replacen("\"settle_move\":", "\"settle_move\":1", 1);

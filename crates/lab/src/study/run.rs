@@ -10,7 +10,7 @@ use rayon::prelude::*;
 
 use super::derived::{Finished, io_err, stage_all, trial_moves};
 use super::record::{FORMAT, Header, RECORDS_FILE, RecordsReader, TrialRecord, encode_line};
-use super::{Job, Shard, StudyError};
+use super::{Job, JobKind, Shard, StudyError};
 use crate::results::{Contents, DirLock, Invocation, Transaction, contents};
 
 /// How a run proceeds.
@@ -122,8 +122,8 @@ pub fn prepare_new(dir: &Path, job: Job, shard: Shard) -> Result<Prepared, Study
 /// unit is the one after the last record. A cut last line (no end of line: an append that
 /// never completed, as on a full disk) is a torn tail: once every line before it checks, it
 /// is dropped, with a [`Prepared::warning`] saying how many bytes; damage anywhere else is
-/// refused with nothing touched.
-pub fn prepare_resume(dir: &Path) -> Result<Prepared, StudyError> {
+/// refused with nothing touched, as is a run of another `kind` than the resuming command's.
+pub fn prepare_resume(dir: &Path, kind: JobKind) -> Result<Prepared, StudyError> {
     let path = dir.join(RECORDS_FILE);
     if !path.is_file() {
         // Not a run: the reader says so, and nothing is created.
@@ -133,6 +133,19 @@ pub fn prepare_resume(dir: &Path) -> Result<Prepared, StudyError> {
     let (whole, len) = complete_len(&path).map_err(|e| io_err(&path, e))?;
     let torn = len - whole;
     let mut reader = RecordsReader::open_prefix(dir, whole)?;
+    let held = reader.header().job.kind;
+    if held != kind {
+        let name = |k| match k {
+            JobKind::Study => "study",
+            JobKind::Sweep => "sweep",
+        };
+        return Err(StudyError::new(format!(
+            "{} holds a {}: resume it with entrobot {} --resume",
+            dir.display(),
+            name(held),
+            name(held)
+        )));
+    }
     while reader.next_record()?.is_some() {}
     let file = OpenOptions::new()
         .append(true)
