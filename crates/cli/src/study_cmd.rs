@@ -322,6 +322,9 @@ fn execute(
             command(held)
         );
     }
+    if let Some(w) = prepared.warning() {
+        eprintln!("{w}");
+    }
     let shard = prepared.header().shard;
     // No more threads than trials left: an idle thread only costs its start-up.
     let left = shard.len().saturating_sub(prepared.done()).max(1);
@@ -337,7 +340,8 @@ fn execute(
     let outcome = pool.install(|| study::run_units(&mut prepared, &opts))?;
     progress.finish();
     let dir = prepared.dir().to_path_buf();
-    drop(prepared);
+    // The records file closes; the directory stays locked until its derived files are in.
+    let _lock = prepared.into_lock();
     if let Outcome::Interrupted { done, total } = outcome {
         eprintln!(
             "interrupted: {done} of {total} trials are recorded in {}; finish with: entrobot {label} --resume {}",
@@ -411,7 +415,7 @@ fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepar
 
 pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let prepared = match &a.resume {
-        Some(dir) => study::prepare_resume(dir),
+        Some(dir) => study::prepare_resume(dir, JobKind::Study),
         None => {
             // The study evaluates with the configuration's runs per policy (one number means
             // one thing everywhere: `reproduce` uses the same); --runs overrides.
@@ -428,7 +432,7 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
 
 pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let prepared = match (&a.resume, &a.plan) {
-        (Some(dir), _) => study::prepare_resume(dir),
+        (Some(dir), _) => study::prepare_resume(dir, JobKind::Sweep),
         (None, None) => bail!("give the sweep plan, or --resume DIR"),
         (None, Some(plan_path)) => {
             let text = std::fs::read_to_string(plan_path)
