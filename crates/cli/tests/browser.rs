@@ -563,7 +563,9 @@ fn check_replay(s: &Session, results: &Path, artefacts: &Path) {
         "1",
         "500 moves/s: not playing"
     );
-    std::thread::sleep(Duration::from_millis(700));
+    // 300 ms is about 150 moves: far enough from the last move (501) that the replay is still
+    // playing when it is paused (a click at the end would restart it instead).
+    std::thread::sleep(Duration::from_millis(300));
     s.click("#play");
     assert_eq!(
         s.js("return document.body.dataset.playing;"),

@@ -3,7 +3,7 @@
 //! The simulator of entrobot: a square robot with four floor sensors in a white rectangular
 //! arena with a dark border ([`RobotWorld`]), the paper's on-policy Monte Carlo learner
 //! ([`PaperLearner`]) and four others, the learning trial that produces a [`PolicyHistory`],
-//! and frozen-policy rollouts. Every number follows `SPEC.md` of the project; every modelling
+//! and frozen-policy rollouts. Every number follows the model of `docs/model.md`; every modelling
 //! **Choice** there is a field of [`WorldParams`] or [`LearnerParams`] with the paper's reading
 //! as default.
 //!
