@@ -64,6 +64,22 @@ def check_history(lo: int, n: int, m: int, b: int, k: int) -> None:
     check_negative(lo)
 
 
+def history_series(series, k):
+    """A series of block entropy, active information or entropy rate as Inform takes it —
+    PyInform's conversion and refusals, then Inform's checks: ``(symbols, n, m, b, k)``."""
+    xs = np.ascontiguousarray(series, np.int32)
+    if xs.ndim == 0:
+        raise ValueError("empty timeseries")
+    elif xs.ndim > 2:
+        raise ValueError("dimension greater than 2")
+    lo, hi, a = scan(xs)
+    b = max(2, hi + 1)
+    n, m = runs(xs)
+    k = ulong(k)
+    check_history(lo, n, m, b, k)
+    return a, n, m, b, k
+
+
 def check_negative(*lows: int) -> None:
     """``ENEGSTATE`` if any smallest state is negative."""
     if any(lo < 0 for lo in lows):

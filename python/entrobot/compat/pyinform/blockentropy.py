@@ -3,10 +3,8 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from ... import _entrobot
-from ._core import check_history, runs, scan, ulong
+from ._core import history_series
 
 
 def block_entropy(series, k, local=False):
@@ -16,16 +14,7 @@ def block_entropy(series, k, local=False):
     >>> block_entropy([0, 0, 1, 1, 1, 1, 0, 0, 0], k=2)  # doctest: +ELLIPSIS
     1.81127...
     """
-    xs = np.ascontiguousarray(series, np.int32)
-    if xs.ndim == 0:
-        raise ValueError("empty timeseries")
-    elif xs.ndim > 2:
-        raise ValueError("dimension greater than 2")
-    lo, hi, a = scan(xs)
-    b = max(2, hi + 1)
-    n, m = runs(xs)
-    k = ulong(k)
-    check_history(lo, n, m, b, k)
+    a, n, m, b, k = history_series(series, k)
     if local is True:
         # Inform's −log2(s/N): −0.0 for a window every window equals, as PyInform.
         return _entrobot.pi_local_block_entropy(a, n, m, b, k).reshape(n, m - k + 1)

@@ -2,10 +2,8 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from ... import _entrobot
-from ._core import check_history, runs, scan, ulong
+from ._core import history_series
 
 
 def entropy_rate(series, k, local=False):
@@ -15,16 +13,7 @@ def entropy_rate(series, k, local=False):
     >>> entropy_rate([0, 0, 1, 1, 1, 1, 0, 0, 0], k=2)  # doctest: +ELLIPSIS
     0.67926...
     """
-    xs = np.ascontiguousarray(series, np.int32)
-    if xs.ndim == 0:
-        raise ValueError("empty timeseries")
-    elif xs.ndim > 2:
-        raise ValueError("dimension greater than 2")
-    lo, hi, a = scan(xs)
-    b = max(2, hi + 1)
-    n, m = runs(xs)
-    k = ulong(k)
-    check_history(lo, n, m, b, k)
+    a, n, m, b, k = history_series(series, k)
     if local is True:
         return _entrobot.pi_local_entropy_rate(a, n, m, b, k).reshape(n, m - k)
     return _entrobot.entropy_rate(a.reshape(n, m), k)
