@@ -1,6 +1,7 @@
 //! The derived files of a study or sweep: every CSV, summary and JSON, staged as one set from
 //! the records in unit order (for [`super::finish`] and [`super::merge`]).
 
+use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
@@ -93,6 +94,20 @@ fn stage_rows(
     Ok(())
 }
 
+/// A CSV streamed into the staged file `name`, its header written: the path it will have in
+/// `out` (for messages) and the writer.
+fn stream_csv(
+    st: &mut Transaction,
+    out: &Path,
+    name: &str,
+    header: &[String],
+) -> Result<(PathBuf, csv::Writer<BufWriter<File>>), StudyError> {
+    let path = out.join(name);
+    let mut w = csv::Writer::from_writer(BufWriter::new(st.stream(name)?));
+    w.write_record(header).map_err(|e| csv_err(&path, e))?;
+    Ok((path, w))
+}
+
 #[allow(clippy::too_many_arguments)]
 pub(super) fn stage_all(
     st: &mut Transaction,
@@ -110,32 +125,19 @@ pub(super) fn stage_all(
     } else {
         files::TRIALS
     };
-    let trials_path = out.join(trials_name);
-    let mut trials_csv = csv::Writer::from_writer(BufWriter::new(st.stream(trials_name)?));
-    let header_row = if sweep {
+    let trials_header = if sweep {
         files::sweep_trial_columns(&keys)
     } else {
         files::trial_columns()
     };
-    trials_csv
-        .write_record(&header_row)
-        .map_err(|e| csv_err(&trials_path, e))?;
+    let (trials_path, mut trials_csv) = stream_csv(st, out, trials_name, &trials_header)?;
     // The per-trial effects (SPEC §10), streamed beside the trials in the same order.
-    let effects_name = if sweep {
-        files::SWEEP_EFFECTS
+    let (effects_name, effects_header) = if sweep {
+        (files::SWEEP_EFFECTS, files::sweep_effects_columns(&keys))
     } else {
-        files::EFFECTS_CSV
+        (files::EFFECTS_CSV, files::effects_columns())
     };
-    let effects_path = out.join(effects_name);
-    let mut effects_csv = csv::Writer::from_writer(BufWriter::new(st.stream(effects_name)?));
-    let effects_header = if sweep {
-        files::sweep_effects_columns(&keys)
-    } else {
-        files::effects_columns()
-    };
-    effects_csv
-        .write_record(&effects_header)
-        .map_err(|e| csv_err(&effects_path, e))?;
+    let (effects_path, mut effects_csv) = stream_csv(st, out, effects_name, &effects_header)?;
     let ladders = (0..job.points.len())
         .map(|i| job.ladder(i))
         .collect::<Result<Vec<_>, _>>()
@@ -239,7 +241,7 @@ pub(super) fn stage_all(
             let (_, agg) = current.as_mut().expect("set above");
             agg.push(&r);
             simulated_moves += trial_moves(&job.points[r.point].config, &r);
-            let mut row: Vec<String> = Vec::with_capacity(header_row.len());
+            let mut row: Vec<String> = Vec::with_capacity(trials_header.len());
             if sweep {
                 row.push(r.point.to_string());
                 row.extend(job.points[r.point].params.iter().map(|x| x.value.clone()));
