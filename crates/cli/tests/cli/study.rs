@@ -2,16 +2,10 @@
 //! and resumption, damaged records, merge refusals, sweep plans.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command as StdCommand, Output, Stdio};
+use std::process::{Command as StdCommand, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::entrobot;
-
-const SLURM: [&str; 3] = [
-    "SLURM_ARRAY_TASK_ID",
-    "SLURM_ARRAY_TASK_MIN",
-    "SLURM_ARRAY_TASK_COUNT",
-];
+use crate::{SLURM, entrobot, path_str as s, refused_unsharded as refused, run_unsharded as run};
 
 /// The files whose bytes must not depend on threads, shards or interruptions.
 const STUDY_FILES: [&str; 12] = [
@@ -29,14 +23,6 @@ const STUDY_FILES: [&str; 12] = [
     "records.jsonl",
 ];
 
-fn run(args: &[&str]) -> Output {
-    let mut c = entrobot();
-    for v in SLURM {
-        c.env_remove(v);
-    }
-    c.args(args).output().unwrap()
-}
-
 fn ok(args: &[&str]) -> String {
     let out = run(args);
     assert!(
@@ -45,22 +31,6 @@ fn ok(args: &[&str]) -> String {
         String::from_utf8_lossy(&out.stderr)
     );
     String::from_utf8(out.stdout).unwrap()
-}
-
-/// Runs `args`, expecting exit code 2 and a one-line error containing every `needle`.
-fn refused(args: &[&str], needles: &[&str]) -> String {
-    let out = run(args);
-    let err = String::from_utf8_lossy(&out.stderr).to_string();
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    for n in needles {
-        assert!(err.contains(n), "{args:?}: {err:?} lacks {n:?}");
-    }
-    err
-}
-
-fn s(p: &Path) -> &str {
-    p.to_str().unwrap()
 }
 
 fn same_files(a: &Path, b: &Path, files: &[&str]) {
