@@ -42,7 +42,7 @@ pub mod table;
 
 pub use common::{Build, Invocation, MANIFEST, TOOL, WriteError};
 pub use contents::{Contents, contents, holds_reproduction};
-pub use lock::{DirLock, LockError};
+pub use lock::{DirLock, ExistingLocks, LockError, lock_existing};
 pub use read::ReproduceDir;
-pub use stage::{Transaction, remove_active_staging};
+pub use stage::{Transaction, clean_beside, remove_active_staging, replace_dir};
 pub use table::{ReadError, ReadProblem};

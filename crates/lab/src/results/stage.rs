@@ -135,6 +135,73 @@ fn clean_leftovers(parent: &Path, prefix: &str, target: Option<&Path>) {
     }
 }
 
+/// The parent of `target` and the prefix `.NAME.` of its staging and moved-aside names.
+fn beside(target: &Path) -> Result<(PathBuf, String), WriteError> {
+    let name = target
+        .file_name()
+        .and_then(|n| n.to_str())
+        .filter(|n| *n != "." && *n != "..")
+        .map(|n| format!(".{n}."))
+        .ok_or_else(|| WriteError::NotADirectory {
+            path: target.display().to_string(),
+        })?;
+    let parent = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    Ok((parent, name))
+}
+
+/// Cleans what dead processes left beside `target`: their staging directories are removed,
+/// and an earlier result they moved aside is moved back when `target` is missing (else
+/// removed). For a writer that creates `target` itself (a study's journal) instead of
+/// through a [`Transaction`], which does this on its own.
+pub fn clean_beside(target: &Path) {
+    if let Ok((parent, name)) = beside(target) {
+        clean_leftovers(&parent, &name, Some(target));
+    }
+}
+
+/// Replaces the existing directory `target` (an earlier result the caller has checked, and
+/// whose locks it holds) by the one `make` creates at the same path: `target` is first moved
+/// aside (to `PARENT/.NAME.entrobot-old-PID-K`), then `make` runs; once it has succeeded the
+/// old directory is deleted, and if it fails the old one is moved back, so a failure leaves
+/// the old result intact. A signal ([`remove_active_staging`]) waits for the whole swap; a
+/// process killed during it leaves the old directory aside, where the next writer of
+/// `target` restores or removes it ([`clean_beside`]).
+pub fn replace_dir<T, E: From<WriteError>>(
+    target: &Path,
+    make: impl FnOnce() -> Result<T, E>,
+) -> Result<T, E> {
+    let (parent, name) = beside(target)?;
+    let active = ACTIVE.lock().unwrap_or_else(|e| e.into_inner());
+    let pid = std::process::id();
+    let aside = loop {
+        let k = SERIAL.fetch_add(1, Ordering::Relaxed);
+        let aside = parent.join(format!("{name}{OLD}{pid}-{k}"));
+        if !aside.exists() {
+            break aside;
+        }
+    };
+    std::fs::rename(target, &aside).map_err(io(target))?;
+    match make() {
+        Ok(made) => {
+            sync_dir(&parent)?;
+            std::fs::remove_dir_all(&aside).map_err(io(&aside))?;
+            drop(active);
+            Ok(made)
+        }
+        Err(e) => {
+            if target.exists() {
+                let _ = std::fs::remove_dir_all(target);
+            }
+            let _ = std::fs::rename(&aside, target);
+            drop(active);
+            Err(e)
+        }
+    }
+}
+
 enum Shape {
     /// The staging directory becomes the target; `replace` allows an existing target to be
     /// moved aside.
@@ -167,18 +234,7 @@ impl Transaction {
                 path: target.display().to_string(),
             });
         }
-        let name = target
-            .file_name()
-            .and_then(|n| n.to_str())
-            .filter(|n| *n != "." && *n != "..")
-            .map(|n| format!(".{n}."))
-            .ok_or_else(|| WriteError::NotADirectory {
-                path: target.display().to_string(),
-            })?;
-        let parent = match target.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
+        let (parent, name) = beside(target)?;
         std::fs::create_dir_all(&parent).map_err(io(&parent))?;
         clean_leftovers(&parent, &name, Some(target));
         Self::start(
@@ -459,5 +515,38 @@ mod tests {
         t.bytes("r.html", b"r").unwrap();
         t.commit().unwrap();
         assert_eq!(listing(&out), ["old.csv", "r.html"]);
+    }
+
+    #[test]
+    fn replace_dir_deletes_the_old_directory_only_once_the_new_one_is_made() {
+        let tmp = tempfile::tempdir().unwrap();
+        let out = tmp.path().join("out");
+        std::fs::create_dir(&out).unwrap();
+        std::fs::write(out.join("old.csv"), b"old").unwrap();
+        // A failure half-way (the new directory begun): the old one is back, nothing else.
+        let failed: Result<(), WriteError> = replace_dir(&out, || {
+            assert!(!out.exists());
+            std::fs::create_dir(&out).unwrap();
+            std::fs::write(out.join("new.csv"), b"new").unwrap();
+            Err(WriteError::NotEmpty {
+                path: "made up".into(),
+            })
+        });
+        assert!(failed.is_err());
+        assert_eq!(listing(tmp.path()), ["out"]);
+        assert_eq!(listing(&out), ["old.csv"]);
+        replace_dir(&out, || {
+            std::fs::create_dir(&out).unwrap();
+            std::fs::write(out.join("new.csv"), b"new").map_err(io(&out))
+        })
+        .unwrap();
+        assert_eq!(listing(tmp.path()), ["out"]);
+        assert_eq!(listing(&out), ["new.csv"]);
+        // Killed during a swap: the next writer restores the old directory.
+        let dead = 4_999_998;
+        std::fs::rename(&out, tmp.path().join(format!(".out.{OLD}{dead}-1"))).unwrap();
+        clean_beside(&out);
+        assert_eq!(listing(tmp.path()), ["out"]);
+        assert_eq!(listing(&out), ["new.csv"]);
     }
 }

@@ -34,7 +34,8 @@ pub use record::{
     paper_like, policy_at, story_changes,
 };
 pub use run::{
-    Outcome, Pending, Prepared, RunOptions, finish, merge, prepare_new, prepare_resume, run_units,
+    Outcome, Pending, Prepared, RunOptions, finish, merge, merge_into, prepare_new, prepare_resume,
+    run_units,
 };
 
 use serde::{Deserialize, Serialize};

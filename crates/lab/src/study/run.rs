@@ -281,7 +281,7 @@ impl Pending {
 /// Stages every derived file of the complete run in `dir` (see [`merge`] for the files),
 /// to be renamed into `dir` beside its records as one set.
 pub fn finish(dir: &Path, invocation: Invocation) -> Result<Pending, StudyError> {
-    write_results(&[dir.to_path_buf()], dir, invocation, false)
+    write_results(&[dir.to_path_buf()], dir, invocation, None)
 }
 
 /// Checks that `inputs` (shard directories of one job) hold every unit exactly once, each
@@ -295,6 +295,18 @@ pub fn merge(
     inputs: &[PathBuf],
     out: &Path,
     invocation: Invocation,
+) -> Result<Pending, StudyError> {
+    merge_into(inputs, out, invocation, false)
+}
+
+/// [`merge`]; with `replace`, an `out` that holds anything (which the caller has checked, and
+/// whose locks it holds: `merge --force`) is replaced as a whole at [`Pending::commit`] —
+/// moved aside, and deleted once the merged directory is in place.
+pub fn merge_into(
+    inputs: &[PathBuf],
+    out: &Path,
+    invocation: Invocation,
+    replace: bool,
 ) -> Result<Pending, StudyError> {
     if inputs.is_empty() {
         return Err(StudyError::new("merge: no shard directory given"));
@@ -313,6 +325,7 @@ pub fn merge(
     // files): it writes a missing or empty directory only.
     match contents(out) {
         Contents::Missing | Contents::Empty => {}
+        _ if replace && out.is_dir() => {}
         Contents::NotADirectory => {
             return Err(StudyError::new(format!(
                 "merge: --out {}: exists and is not a directory; nothing was written",
@@ -326,7 +339,7 @@ pub fn merge(
             )));
         }
     }
-    write_results(inputs, out, invocation, true)
+    write_results(inputs, out, invocation, Some(replace))
 }
 
 /// Orders the readers by shard and checks they tile the job exactly once.
@@ -395,14 +408,16 @@ fn plan_inputs(inputs: &[PathBuf]) -> Result<Vec<(PathBuf, RecordsReader)>, Stud
 }
 
 /// Streams the records of `inputs` in unit order into every result file in `out`. A merge
-/// checks that the inputs tile the whole job and rewrites the records file; otherwise the one
-/// input is `out` itself, whatever slice of the job it holds.
+/// (`Some(replace)`: whether an `out` that holds something may be replaced) checks that the
+/// inputs tile the whole job and rewrites the records file; otherwise the one input is `out`
+/// itself, whatever slice of the job it holds.
 fn write_results(
     inputs: &[PathBuf],
     out: &Path,
     invocation: Invocation,
-    merging: bool,
+    merge: Option<bool>,
 ) -> Result<Pending, StudyError> {
+    let merging = merge.is_some();
     let readers = if merging {
         plan_inputs(inputs)?
     } else {
@@ -415,8 +430,8 @@ fn write_results(
     } else {
         header.shard
     };
-    let mut tx = if merging {
-        Transaction::whole(out, false)?
+    let mut tx = if let Some(replace) = merge {
+        Transaction::whole(out, replace)?
     } else {
         Transaction::into_dir(out)?
     };
