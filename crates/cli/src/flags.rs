@@ -62,6 +62,18 @@ pub(crate) fn threads(text: &str) -> Result<u64, String> {
     in_range(text, 1, MAX_THREADS)
 }
 
+/// `--force` of the commands that write a directory or run a large request.
+#[derive(Args, Debug, Clone, Copy, Default)]
+pub(crate) struct ForceFlag {
+    /// Override the refusals that protect existing directories (what --out holds — a study,
+    /// sweep or merge, another command's result, a folder of your own — is replaced as a
+    /// whole, deleted only once the new result is in place) and the size limit (a request
+    /// over 10^10 simulated moves). A directory a live process is writing (its .lock held) is
+    /// refused all the same.
+    #[arg(long)]
+    pub(crate) force: bool,
+}
+
 /// A flag that sets configuration keys.
 pub(crate) trait Layer {
     /// Adds this flag's layer (nothing when the flag is absent).

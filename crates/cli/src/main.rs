@@ -4,7 +4,9 @@
 //! when the input is bad.
 
 mod flags;
+mod out_rule;
 mod report_cmd;
+mod signals;
 mod study_cmd;
 
 use std::io::Write;
@@ -23,7 +25,9 @@ use entrobot_lab::results::reproduce::stage_reproduction;
 use entrobot_lab::results::{Invocation, Transaction};
 use entrobot_lab::tables;
 use entrobot_sim::{LearnerKind, LearnerParams, Policy};
-use flags::{ConfigFile, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, parse_learner};
+use flags::{
+    ConfigFile, ForceFlag, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, parse_learner,
+};
 
 /// entrobot: does learning imply a decrease in the entropy of behaviour?
 ///
@@ -62,6 +66,22 @@ enum Command {
     Merge(study_cmd::MergeArgs),
 }
 
+impl Command {
+    /// Whether the command writes files (and so handles SIGINT and SIGTERM: see
+    /// [`signals`]).
+    fn writes(&self) -> bool {
+        matches!(
+            self,
+            Command::Reproduce(_)
+                | Command::Report(_)
+                | Command::Replay(_)
+                | Command::Study(_)
+                | Command::Sweep(_)
+                | Command::Merge(_)
+        )
+    }
+}
+
 #[derive(Args, Debug)]
 struct ReproduceArgs {
     #[command(flatten)]
@@ -75,9 +95,12 @@ struct ReproduceArgs {
     /// The learning trial's index: its random streams (trial i of a study with this seed).
     #[arg(long, default_value_t = 0)]
     trial: u64,
-    /// Output directory.
+    /// Output directory: missing, empty, or an earlier result of reproduce (replaced as a
+    /// whole once the new one is written); anything else only with --force.
     #[arg(long, value_name = "DIR", default_value = "results")]
     out: PathBuf,
+    #[command(flatten)]
+    force: ForceFlag,
     /// Also print the measures beyond the paper's: Miller–Madow entropies, H(A|S), I(S;A),
     /// block entropies and the action sequence's entropy rate and excess entropy.
     #[arg(long, conflicts_with = "json")]
@@ -239,6 +262,13 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // The commands that write handle SIGINT and SIGTERM (before any thread starts).
+    if cli.command.writes()
+        && let Err(e) = signals::install()
+    {
+        eprintln!("error: {e:#}");
+        return ExitCode::from(2);
+    }
     let mut out = std::io::stdout().lock();
     match run(cli, started, &mut out).and_then(|()| Ok(out.flush()?)) {
         Ok(()) => ExitCode::SUCCESS,
@@ -246,11 +276,27 @@ fn main() -> ExitCode {
         Err(e) if is_broken_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
             // One line: the error and its causes.
-            let line = format!("{e:#}").replace('\n', " ");
+            let line = one_line(&e);
             eprintln!("error: {}", escape_controls(&line, false));
             ExitCode::from(2)
         }
     }
+}
+
+/// The error and its causes on one line, separated by `: ` — a cause that the message
+/// before it already ends with (an I/O error quoted by the error that wraps it) is said once.
+fn one_line(e: &anyhow::Error) -> String {
+    let mut line = String::new();
+    for cause in e.chain() {
+        let text = cause.to_string().replace('\n', " ");
+        if line.is_empty() {
+            line = text;
+        } else if !line.ends_with(&text) {
+            line.push_str(": ");
+            line.push_str(&text);
+        }
+    }
+    line
 }
 
 /// `text` with its control characters (from user input: a file name, a flag's value)
@@ -300,8 +346,9 @@ fn run(cli: Cli, started: Instant, out: &mut dyn Write) -> Result<()> {
 
 fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let config = a.config.load(&[&a.seed, &a.runs, &a.learner])?;
-    check_out_dir(&a.out)?;
     check_config_outside(a.config.config.as_deref(), &a.out)?;
+    // Held (with the locks of what it replaces) until the new result is in place.
+    let accepted = out_rule::check_out(&a.out, out_rule::Writer::Reproduce, a.force.force)?;
     let rep = reproduce(&config, a.trial);
     if !a.json {
         print_reproduction(&rep, a.wide, out)?;
@@ -312,10 +359,11 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
     };
     // One transaction: the data files, then the figures, report.html and replay.html read
     // back from them, renamed into place together.
-    let mut tx = Transaction::whole(&a.out, replaceable_reproduction(&a.out))?;
+    let mut tx = Transaction::whole(&a.out, accepted.replace)?;
     stage_reproduction(&mut tx, &rep, invocation)?;
     report_cmd::stage_report(&mut tx)?;
     tx.commit()?;
+    drop(accepted);
     // The closing lines: how this trial compares with the paper's, and where to look next
     // (the same lines as findings.json's `comparison`, which the report shows).
     let comparison =
@@ -372,22 +420,6 @@ fn print_reproduction(
     Ok(())
 }
 
-/// Refuses, before any work, an output path that is not a directory or a directory that
-/// holds something other than an earlier result of `reproduce` (which is replaced whole).
-fn check_out_dir(dir: &Path) -> Result<()> {
-    use entrobot_lab::results::Contents;
-    match entrobot_lab::results::contents(dir) {
-        Contents::Missing | Contents::Empty | Contents::Reproduction => Ok(()),
-        Contents::NotADirectory => {
-            anyhow::bail!("--out {}: exists and is not a directory", dir.display())
-        }
-        other => anyhow::bail!(
-            "--out {} holds {other}: reproduce writes only into a missing or empty directory or over an earlier result of reproduce; choose another --out",
-            dir.display()
-        ),
-    }
-}
-
 /// Refuses a `--config` file inside `--out`: the earlier result there is replaced whole, and
 /// the configuration with it.
 fn check_config_outside(config: Option<&Path>, dir: &Path) -> Result<()> {
@@ -402,11 +434,6 @@ fn check_config_outside(config: Option<&Path>, dir: &Path) -> Result<()> {
         );
     }
     Ok(())
-}
-
-/// Whether `dir` holds an earlier result of `reproduce` (which a new one replaces whole).
-fn replaceable_reproduction(dir: &Path) -> bool {
-    entrobot_lab::results::holds_reproduction(dir)
 }
 
 fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {

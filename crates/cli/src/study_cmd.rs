@@ -4,7 +4,7 @@
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
@@ -14,14 +14,13 @@ use entrobot_lab::results::Invocation;
 use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::flags::{self, ConfigFile, Layer, LearnerFlag, SeedFlag};
+use crate::flags::{self, ConfigFile, ForceFlag, Layer, LearnerFlag, SeedFlag};
+use crate::out_rule::{self, Writer};
+use crate::signals;
 
 /// Units per block per thread: a block is at most this many trials per thread in memory, and
 /// an interruption loses at most one block.
 const BLOCK_PER_THREAD: u64 = 32;
-
-/// Exit code of an interrupted run (128 + SIGINT).
-const INTERRUPTED: i32 = 130;
 
 /// The trials of a study unless `--trials` says.
 const STUDY_TRIALS: u64 = 1000;
@@ -48,7 +47,7 @@ pub struct StudyArgs {
     learner: LearnerFlag,
     /// Finish the interrupted study in DIR (its settings are read from DIR).
     #[arg(long, value_name = "DIR",
-          conflicts_with_all = ["out", "shard", "config", "trials", "runs", "seed", "learner", "power_ladder"])]
+          conflicts_with_all = ["out", "shard", "force", "config", "trials", "runs", "seed", "learner", "power_ladder"])]
     resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
@@ -77,7 +76,7 @@ pub struct SweepArgs {
     learner: LearnerFlag,
     /// Finish the interrupted sweep in DIR (its settings are read from DIR).
     #[arg(long, value_name = "DIR",
-          conflicts_with_all = ["out", "shard", "plan", "config", "trials", "seed", "learner", "power_ladder"])]
+          conflicts_with_all = ["out", "shard", "force", "plan", "config", "trials", "seed", "learner", "power_ladder"])]
     resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
@@ -90,9 +89,12 @@ struct Common {
     #[arg(long, value_parser = flags::threads, allow_negative_numbers = true)]
     threads: Option<u64>,
     /// Output directory (a shard writes into DIR/shard-I-of-N) [default: `study` for a study,
-    /// `sweep` for a sweep].
+    /// `sweep` for a sweep]: missing or empty; a study or sweep there is resumed with
+    /// --resume, and replaced (as anything else there) only with --force.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    #[command(flatten)]
+    force: ForceFlag,
     /// Run only shard I of N (from 1); without it, Slurm's SLURM_ARRAY_TASK_ID,
     /// SLURM_ARRAY_TASK_MIN and SLURM_ARRAY_TASK_COUNT choose the shard when set.
     #[arg(long, value_name = "I/N")]
@@ -110,9 +112,12 @@ pub struct MergeArgs {
     /// (`shard-*-of-N`, as shard runs sharing one --out write them).
     #[arg(value_name = "DIR", required = true)]
     dirs: Vec<PathBuf>,
-    /// Output directory.
+    /// Output directory: missing or empty; anything there (an earlier merge too) is replaced
+    /// only with --force.
     #[arg(long, value_name = "OUT")]
     out: PathBuf,
+    #[command(flatten)]
+    force: ForceFlag,
     /// Print the findings as JSON.
     #[arg(long)]
     json: bool,
@@ -126,18 +131,6 @@ fn parse_ladder(text: &str) -> Result<Ladder, String> {
     entrobot_lab::effects::parse_ladder(text)
         .map(Ladder)
         .map_err(|e| e.to_string())
-}
-
-/// The stop flag set by SIGINT / SIGTERM.
-static STOP: AtomicBool = AtomicBool::new(false);
-
-fn install_handler() -> Result<()> {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    let mut res = Ok(());
-    ONCE.call_once(|| {
-        res = ctrlc::set_handler(|| STOP.store(true, Ordering::SeqCst));
-    });
-    res.context("cannot install the interrupt handler")
 }
 
 /// The shard from `--shard I/N`, else from Slurm's array variables, else none.
@@ -326,31 +319,39 @@ fn execute(
         eprintln!("{w}");
     }
     let shard = prepared.header().shard;
+    // A complete run given to --resume: its files are rewritten only if they differ.
+    let complete = prepared.done() == shard.len();
     // No more threads than trials left: an idle thread only costs its start-up.
     let left = shard.len().saturating_sub(prepared.done()).max(1);
     let pool = pool(common.threads, left)?;
-    install_handler()?;
     let progress = Progress::new(label, shard.len(), prepared.done());
     let tick = |moves| progress.tick(moves);
     let opts = RunOptions {
         block: BLOCK_PER_THREAD * pool.current_num_threads() as u64,
-        stop: &STOP,
+        stop: &signals::STOP,
         progress: &tick,
     };
-    let outcome = pool.install(|| study::run_units(&mut prepared, &opts))?;
+    // A signal now stops the run after the block in progress (every finished block stays
+    // recorded), then exits 130 (SIGINT) or 143 (SIGTERM).
+    signals::defer();
+    let outcome = pool.install(|| study::run_units(&mut prepared, &opts));
     progress.finish();
     let dir = prepared.dir().to_path_buf();
+    let (done, total) = (prepared.done(), shard.len());
     // The records file closes; the directory stays locked until its derived files are in.
     let _lock = prepared.into_lock();
-    if let Outcome::Interrupted { done, total } = outcome {
+    signals::exit_if_received(|| {
         eprintln!(
             "interrupted: {done} of {total} trials are recorded in {}; finish with: entrobot {label} --resume {}",
             dir.display(),
             dir.display()
         );
-        std::process::exit(INTERRUPTED);
+    });
+    if let Outcome::Interrupted { .. } = outcome? {
+        bail!("{label}: the run stopped before its last trial");
     }
-    let finished = with_figures(study::finish(&dir, invocation(started))?)?;
+    let unchanged = complete.then_some(dir.as_path());
+    let finished = with_figures(study::finish(&dir, invocation(started))?, unchanged)?;
     print_finished(&finished, &dir, common.json, out)?;
     let seconds = started.elapsed().as_secs_f64();
     let (ran, moves) = progress.this_process();
@@ -369,8 +370,11 @@ fn execute(
 }
 
 /// Adds the report's figures and page, drawn from the staged files, to the staged set and
-/// renames the whole set into place.
-fn with_figures(mut pending: study::Pending) -> Result<Finished> {
+/// renames the whole set into place — unless `unchanged` (the directory of a run that was
+/// complete before this process) already holds every staged file with the same bytes (its
+/// `manifest.json` aside, which records this run's time and command line): then nothing is
+/// written, and resuming a complete run is a no-op.
+fn with_figures(mut pending: study::Pending, unchanged: Option<&Path>) -> Result<Finished> {
     let files = match pending.finished.job.kind {
         JobKind::Study => entrobot_report::study::render_study(pending.path())?,
         JobKind::Sweep => entrobot_report::study::render_sweep(pending.path())?,
@@ -378,7 +382,40 @@ fn with_figures(mut pending: study::Pending) -> Result<Finished> {
     for (path, bytes) in &files {
         pending.add(path, bytes)?;
     }
+    if let Some(dir) = unchanged
+        && holds_staged(dir, pending.path())
+    {
+        // Dropped uncommitted: the staging directory is removed.
+        let study::Pending { finished, .. } = pending;
+        return Ok(finished);
+    }
     Ok(pending.commit()?)
+}
+
+/// Whether `dir` holds a `manifest.json` and every file staged in `staging` but that one,
+/// byte for byte.
+fn holds_staged(dir: &Path, staging: &Path) -> bool {
+    let manifest = Path::new(entrobot_lab::results::MANIFEST);
+    if !dir.join(manifest).is_file() {
+        return false;
+    }
+    let mut stack = vec![PathBuf::new()];
+    while let Some(rel) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(staging.join(&rel)) else {
+            return false;
+        };
+        for e in entries.flatten() {
+            let rel = rel.join(e.file_name());
+            if e.file_type().is_ok_and(|t| t.is_dir()) {
+                stack.push(rel);
+            } else if rel != manifest
+                && std::fs::read(staging.join(&rel)).ok() != std::fs::read(dir.join(&rel)).ok()
+            {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 fn print_finished(f: &Finished, dir: &Path, json: bool, out: &mut dyn Write) -> Result<()> {
@@ -400,17 +437,34 @@ fn shard_dir(out: &Path, shard: &Shard) -> PathBuf {
     }
 }
 
-fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepared> {
+/// Starts a new run of `job` in `--out` (or its shard directory), by the rule of `--out`: a
+/// missing or empty directory, or with `--force` one whose contents are replaced as a whole.
+fn new_run(job: Job, common: &Common, writer: Writer) -> Result<study::Prepared> {
     let units = job.units();
     let shard = match resolve_shard(common.shard.as_deref())? {
         Some((i, n)) => Shard::of(i, n, units)?,
         None => Shard::whole(units),
     };
-    let out = common
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from(default_out));
-    Ok(study::prepare_new(&shard_dir(&out, &shard), job, shard)?)
+    let out = common.out.clone().unwrap_or_else(|| {
+        PathBuf::from(match writer {
+            Writer::Sweep => "sweep",
+            _ => "study",
+        })
+    });
+    let force = common.force.force;
+    let dir = shard_dir(&out, &shard);
+    if shard.count != 1 {
+        out_rule::check_shards_parent(&out, writer, force)?;
+    }
+    // What a killed writer left beside the directory first (an old result moved aside).
+    entrobot_lab::results::clean_beside(&dir);
+    let accepted = out_rule::check_out(&dir, writer, force)?;
+    let prepared = if accepted.replace {
+        entrobot_lab::results::replace_dir(&dir, || study::prepare_new(&dir, job, shard))?
+    } else {
+        study::prepare_new(&dir, job, shard)?
+    };
+    Ok(prepared)
 }
 
 pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
@@ -424,7 +478,7 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
             let mut job = Job::study(config.into_config(), a.trials);
             job.power_ladder = a.power_ladder.clone().map(|l| l.0);
             job.check_ladders()?;
-            Ok(new_run(job, &a.common, "study")?)
+            Ok(new_run(job, &a.common, Writer::Study)?)
         }
     };
     execute(prepared, &a.common, JobKind::Study, started, out)
@@ -449,7 +503,7 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
             let mut job = plan.job;
             job.power_ladder = a.power_ladder.clone().map(|l| l.0);
             job.check_ladders()?;
-            Ok(new_run(job, &a.common, "sweep")?)
+            Ok(new_run(job, &a.common, Writer::Sweep)?)
         }
     };
     execute(prepared, &a.common, JobKind::Sweep, started, out)
@@ -497,8 +551,34 @@ fn shard_name(name: &str) -> Option<(u64, u64)> {
 
 pub fn cmd_merge(a: MergeArgs, started: Instant, out: &mut dyn Write) -> Result<()> {
     let dirs = shard_dirs(&a.dirs)?;
-    let finished = with_figures(study::merge(&dirs, &a.out, invocation(started))?)?;
+    if a.force.force {
+        refuse_out_holding_input(&a.out, &dirs)?;
+    }
+    // Held (with the locks of what it replaces) until the merged directory is in place.
+    let accepted = out_rule::check_out(&a.out, Writer::Merge, a.force.force)?;
+    let pending = study::merge_into(&dirs, &a.out, invocation(started), accepted.replace)?;
+    let finished = with_figures(pending, None)?;
+    drop(accepted);
     print_finished(&finished, &a.out, a.json, out)
+}
+
+/// Refuses a `merge --force --out` that is one of the shard directories or holds one (it
+/// would be replaced with the inputs in it).
+fn refuse_out_holding_input(out: &Path, inputs: &[PathBuf]) -> Result<()> {
+    let Ok(o) = std::fs::canonicalize(out) else {
+        return Ok(());
+    };
+    if let Some(i) = inputs
+        .iter()
+        .find(|i| std::fs::canonicalize(i).is_ok_and(|i| i.starts_with(&o)))
+    {
+        bail!(
+            "merge: --out {} is or holds one of the shards ({}), which --force does not replace; choose another directory",
+            out.display(),
+            i.display()
+        );
+    }
+    Ok(())
 }
 
 #[cfg(test)]

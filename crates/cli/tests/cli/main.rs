@@ -5,6 +5,8 @@ mod answer;
 mod bad_input;
 mod commands;
 mod config;
+mod force;
+mod interrupts;
 mod messages;
 mod reproduce;
 mod rough_edges;

@@ -9,10 +9,10 @@ use std::time::{Duration, Instant};
 
 use crate::{SLURM, path_str as s, refused_unsharded as refused, run_unsharded as run};
 
-const SMALL: [&str; 6] = ["--trials", "24", "--runs", "3", "--seed", "7"];
+pub(crate) const SMALL: [&str; 6] = ["--trials", "24", "--runs", "3", "--seed", "7"];
 
 /// The files whose bytes a resumed study must share with an uninterrupted one.
-const STUDY_FILES: [&str; 6] = [
+pub(crate) const STUDY_FILES: [&str; 6] = [
     "records.jsonl",
     "trials.csv",
     "by_time.csv",
@@ -21,7 +21,7 @@ const STUDY_FILES: [&str; 6] = [
     "summary.txt",
 ];
 
-fn ok(args: &[&str]) -> (String, String) {
+pub(crate) fn ok(args: &[&str]) -> (String, String) {
     let out = run(args);
     let err = String::from_utf8_lossy(&out.stderr).to_string();
     assert!(out.status.success(), "entrobot {args:?} failed: {err}");
@@ -29,7 +29,7 @@ fn ok(args: &[&str]) -> (String, String) {
 }
 
 /// Every file under `dir` (hidden ones too) with its bytes.
-fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
+pub(crate) fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     let mut all = BTreeMap::new();
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
@@ -45,7 +45,7 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     all
 }
 
-fn same_files(a: &Path, b: &Path, files: &[&str]) {
+pub(crate) fn same_files(a: &Path, b: &Path, files: &[&str]) {
     for f in files {
         let (x, y) = (
             std::fs::read(a.join(f)).unwrap_or_else(|e| panic!("{}: {e}", a.join(f).display())),
@@ -60,7 +60,7 @@ fn same_files(a: &Path, b: &Path, files: &[&str]) {
     }
 }
 
-fn study(dir: &Path, extra: &[&str]) {
+pub(crate) fn study(dir: &Path, extra: &[&str]) {
     let mut args = vec!["study"];
     args.extend(SMALL);
     args.extend(["--out", s(dir)]);
@@ -104,7 +104,7 @@ fn merge_refuses_an_out_that_holds_a_run_shards_or_anything_else() {
     same_files(&run_dir, &empty, &STUDY_FILES);
 }
 
-fn lock_pid(dir: &Path) -> Option<u32> {
+pub(crate) fn lock_pid(dir: &Path) -> Option<u32> {
     std::fs::read_to_string(dir.join(".lock"))
         .ok()?
         .trim()
@@ -112,7 +112,7 @@ fn lock_pid(dir: &Path) -> Option<u32> {
         .ok()
 }
 
-fn record_lines(dir: &Path) -> usize {
+pub(crate) fn record_lines(dir: &Path) -> usize {
     std::fs::read_to_string(dir.join("records.jsonl"))
         .map(|t| t.matches('\n').count())
         .unwrap_or(0)
@@ -301,4 +301,96 @@ fn a_torn_last_line_is_dropped_by_resume_and_damage_elsewhere_is_refused() {
         std::fs::read_to_string(mid.join("records.jsonl")).unwrap(),
         body
     );
+}
+
+/// Starts `entrobot ARGS` in the background (Slurm's variables cleared, stdout discarded).
+pub(crate) fn spawn(args: &[&str]) -> std::process::Child {
+    StdCommand::new(assert_cmd::cargo::cargo_bin("entrobot"))
+        .args(args)
+        .envs(SLURM.map(|v| (v, "")))
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap()
+}
+
+/// Waits (at most a minute) until `ready`, while `child` runs.
+pub(crate) fn wait_until(
+    child: &mut std::process::Child,
+    what: &str,
+    mut ready: impl FnMut() -> bool,
+) {
+    let t0 = Instant::now();
+    while !ready() {
+        assert!(t0.elapsed() < Duration::from_secs(60), "never: {what}");
+        assert!(
+            child.try_wait().unwrap().is_none(),
+            "the command ended before: {what}"
+        );
+        std::thread::sleep(Duration::from_millis(2));
+    }
+}
+
+/// Sends `signal` (`INT`, `TERM`) to `child` and returns its exit code.
+pub(crate) fn signal(child: std::process::Child, signal: &str) -> Option<i32> {
+    let status = StdCommand::new("kill")
+        .args([&format!("-{signal}"), &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(status.success());
+    child.wait_with_output().unwrap().status.code()
+}
+
+#[test]
+fn merge_into_an_out_locked_by_a_live_writer_is_refused_with_the_holders_pid() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sh = tmp.path().join("sh");
+    study(&sh, &["--shard", "1/2"]);
+    study(&sh, &["--shard", "2/2"]);
+    let busy = tmp.path().join("busy");
+    let mut writer = spawn(&[
+        "study",
+        "--trials",
+        "100000",
+        "--runs",
+        "1",
+        "--threads",
+        "1",
+        "--out",
+        s(&busy),
+    ]);
+    let pid = writer.id();
+    wait_until(&mut writer, "the study took its lock", || {
+        lock_pid(&busy) == Some(pid) && record_lines(&busy) >= 2
+    });
+    let pid_text = format!("PID {pid}");
+    refused(
+        &["merge", s(&sh), "--out", s(&busy)],
+        &[s(&busy), &pid_text],
+    );
+    // The lock rule wins over --force, for every command that may replace a directory.
+    for args in [
+        vec!["merge", s(&sh), "--out", s(&busy), "--force"],
+        vec!["reproduce", "--runs", "1", "--out", s(&busy), "--force"],
+        [&["study"][..], &SMALL, &["--out", s(&busy), "--force"]].concat(),
+    ] {
+        refused(&args, &[s(&busy), &pid_text]);
+    }
+    assert!(
+        writer.try_wait().unwrap().is_none(),
+        "the writer finished before the refusals: make its study bigger"
+    );
+    assert_eq!(
+        lock_pid(&busy),
+        Some(pid),
+        "a refusal touched the lock file"
+    );
+    assert_eq!(signal(writer, "INT"), Some(130));
+    // Nothing of the refused commands was left beside it.
+    let mut names: Vec<String> = std::fs::read_dir(tmp.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["busy", "sh"]);
 }
