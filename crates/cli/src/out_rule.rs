@@ -129,12 +129,25 @@ fn refuse_ancestor_of_cwd(dir: &Path) -> Result<()> {
     Ok(())
 }
 
+/// Whether every entry of `dir` is a directory of entrobot's runs: a shard, or a run or merge
+/// (`records.jsonl`), as in a shared `--out` after `merge … --out OUT/merged`; or the lock.
+fn holds_only_runs(dir: &Path) -> bool {
+    std::fs::read_dir(dir).is_ok_and(|entries| {
+        entries.flatten().all(|e| {
+            e.file_name() == ".lock"
+                || matches!(contents(&e.path()), Contents::Run | Contents::Empty)
+        })
+    })
+}
+
 /// The parent `--out` of shard runs of one job (each writes its own `shard-I-of-N` in it):
-/// missing, empty, or holding shard directories; anything else is refused unless `--force`
-/// (which writes the shard beside it and replaces nothing but the shard's own directory).
+/// missing, empty, or holding only shard, run or merge directories; anything else is refused
+/// unless `--force` (which writes the shard beside it and replaces nothing but the shard's own
+/// directory).
 pub(crate) fn check_shards_parent(dir: &Path, writer: Writer, force: bool) -> Result<()> {
     match contents(dir) {
         Contents::Missing | Contents::Empty | Contents::Shards => Ok(()),
+        Contents::Other { .. } if holds_only_runs(dir) => Ok(()),
         Contents::NotADirectory => {
             bail!("--out {}: exists and is not a directory", dir.display())
         }

@@ -158,3 +158,32 @@ fn force_replaces_a_study_a_folder_or_another_result_as_a_whole() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("current directory"));
     assert!(before == snapshot(tmp.path()));
 }
+
+#[test]
+fn shard_runs_share_one_out_and_another_folder_is_refused_unless_force() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sh = tmp.path().join("sh");
+    study(&sh, &["--shard", "1/2"]);
+    // A run beside the shards (as `merge … --out sh/merged` writes) does not stop the others.
+    study(&sh.join("merged"), &[]);
+    study(&sh, &["--shard", "2/2"]);
+    assert_eq!(names(&sh), ["merged", "shard-1-of-2", "shard-2-of-2"]);
+    // A shard is a run like any other: never replaced implicitly.
+    refused(
+        &[&small_study(&sh)[..], &["--shard", "2/2"]].concat(),
+        &["shard-2-of-2", "--resume", "--force"],
+    );
+    let user = tmp.path().join("user");
+    std::fs::create_dir(&user).unwrap();
+    std::fs::write(user.join("notes.txt"), "mine\n").unwrap();
+    let shard = [&small_study(&user)[..], &["--shard", "1/2"]].concat();
+    refused(&shard, &[s(&user), "notes.txt", "--force"]);
+    assert_eq!(names(&user), ["notes.txt"]);
+    ok(&[&shard[..], &["--force"]].concat());
+    assert_eq!(names(&user), ["notes.txt", "shard-1-of-2"]);
+    same_files(
+        &sh.join("shard-1-of-2"),
+        &user.join("shard-1-of-2"),
+        &["records.jsonl"],
+    );
+}
