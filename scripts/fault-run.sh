@@ -8,12 +8,12 @@
 #      compared with an uninterrupted run of the same study: every file byte for byte
 #      (manifest.json without its `invocation`: command line and wall time), and no staging,
 #      moved-aside or temporary file left.
-#  (b) `reproduce` writes into a tiny tmpfs (1 MiB) that fills up: it must fail with a
-#      one-line error, exit non-zero, and leave nothing in the tmpfs. The tmpfs is then made
-#      bigger and the same command re-run into the same directory: the result must equal a
-#      reproduce on a normal disk byte for byte (manifest.json without `invocation` and
-#      `timings`). Then a second result is attempted over the first on a full disk: refused
-#      by the disk, the first must be intact and nothing else left.
+#  (b) `reproduce` writes into a tmpfs with 1 MiB free (a filler takes the rest), which fills
+#      up: it must fail with a one-line error, exit non-zero, and leave nothing in the tmpfs.
+#      The filler is then deleted and the same command re-run into the same directory: the
+#      result must equal a reproduce on a normal disk byte for byte (manifest.json without
+#      `invocation` and `timings`). Then a second result is attempted over the first on a
+#      full disk: refused by the disk, the first must be intact and nothing else left.
 #
 #   bash scripts/fault-run.sh [path/to/entrobot]
 #
@@ -22,7 +22,8 @@
 # mount namespace) when that is allowed; otherwise it says SKIPPED and the script fails,
 # unless ENTROBOT_FAULT_SKIP_OK=1.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+script=$(realpath "$0")
+cd "$(dirname "$script")/.."
 target="${CARGO_TARGET_DIR:-target}"
 if [[ $# -ge 1 ]]; then
   bin="$1"
@@ -37,7 +38,7 @@ bin=$(realpath "$bin")
 # Not root: try again in a user and mount namespace, where mounting a tmpfs is allowed.
 if [[ $(id -u) != 0 && -z "${ENTROBOT_FAULT_IN_NS:-}" ]] && unshare -rm true 2>/dev/null; then
   echo "-- not root: running in a user and mount namespace (unshare -rm)"
-  ENTROBOT_FAULT_IN_NS=1 exec unshare -rm -- bash "$0" "$bin"
+  ENTROBOT_FAULT_IN_NS=1 exec unshare -rm -- bash "$script" "$bin"
 fi
 
 # Slurm's array variables would make every run a shard.
@@ -137,14 +138,17 @@ no_strays "$part"
 echo "   ok: killed three times, resumed, byte-identical, no stray files"
 
 # ---- (b) reproduce on a disk that fills up, then re-run after space is freed
-echo "-- (b) reproduce into a 1 MiB tmpfs"
+echo "-- (b) reproduce into a tmpfs with 1 MiB free"
 mkdir -p "$mnt" "$tmp/normal"
-if ! mount -t tmpfs -o size=1m tmpfs "$mnt" 2>"$tmp/mount.err"; then
+if ! mount -t tmpfs -o size=64m tmpfs "$mnt" 2>"$tmp/mount.err"; then
   echo "SKIPPED: cannot mount a tmpfs ($(cat "$tmp/mount.err")): the disk-full part of the fault run did not run"
   [[ "${ENTROBOT_FAULT_SKIP_OK:-}" == 1 ]] && exit 0
   exit 1
 fi
 mounted=1
+# A filler leaves 1 MiB free (space is freed by deleting it: no remount, which a user
+# namespace may not allow).
+dd if=/dev/zero of="$mnt/filler" bs=1M count=63 status=none
 rep=(reproduce --runs 20 --seed 5 --out res)
 set +e
 (cd "$mnt" && "$bin" "${rep[@]}" >/dev/null 2>"$tmp/full-disk.err")
@@ -154,10 +158,10 @@ set -e
 [[ $(wc -l <"$tmp/full-disk.err") == 1 ]] || { cat "$tmp/full-disk.err"; fail "not a one-line error"; }
 echo "   exit $rc: $(cat "$tmp/full-disk.err")"
 [[ $(grep -o 'No space left on device' "$tmp/full-disk.err" | wc -l) == 1 ]] || fail "the error does not say once that the disk is full"
-left=$(find "$mnt" -mindepth 1)
+left=$(find "$mnt" -mindepth 1 ! -name filler)
 [[ -z "$left" ]] || fail "the full disk holds partial output: $left"
-echo "-- space freed (remounted at 64 MiB), the same command again"
-mount -o remount,size=64m "$mnt"
+echo "-- space freed (the filler deleted), the same command again"
+rm "$mnt/filler"
 (cd "$mnt" && "$bin" "${rep[@]}" >/dev/null) || fail "reproduce failed after space was freed"
 (cd "$tmp/normal" && "$bin" "${rep[@]}" >/dev/null) || fail "reproduce failed on a normal disk"
 same "$tmp/normal/res" "$mnt/res" || fail "the result on the freed disk differs from a normal disk's"
