@@ -1,7 +1,8 @@
 //! `entrobot`: a thin command-line shell over the entrobot library crates.
 //!
 //! Every error is printed as one line on stderr and exits with code 2; nothing is written
-//! when the input is bad.
+//! when the input is bad. A command that writes, stopped by SIGINT or SIGTERM, leaves nothing
+//! partial and exits 130 or 143 ([`signals`]).
 
 mod flags;
 mod out_rule;

@@ -296,7 +296,8 @@ fn command(kind: JobKind) -> &'static str {
 }
 
 /// Runs (or resumes) a job of `kind` to completion and writes its files (refusing a
-/// directory that holds the other kind); exits 130 when interrupted.
+/// directory that holds the other kind); exits 130 on SIGINT, 143 on SIGTERM, after the
+/// block in progress.
 fn execute(
     prepared: Result<study::Prepared, StudyError>,
     common: &Common,
