@@ -7,6 +7,9 @@ use crate::interrupts::names;
 use crate::safety::{SMALL, STUDY_FILES, ok, same_files, snapshot, study};
 use crate::{path_str as s, refused_unsharded as refused};
 
+/// A sweep plan that ships (five points: the learners).
+const PLAN: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/learners.toml");
+
 /// The files of `reproduce --runs 1` compared after a replacement (`manifest.json` and the
 /// report show the command line).
 const REPRODUCE_FILES: [&str; 6] = [
@@ -51,6 +54,15 @@ fn without_force_a_study_another_result_or_a_folder_is_refused_and_a_complete_re
             vec![s(&res), "entrobot reproduce", "--force"],
         ),
         (small_study(&user), vec![s(&user), "notes.txt", "--force"]),
+        (
+            vec!["sweep", PLAN, "--trials", "1", "--out", s(&st)],
+            vec![
+                s(&st),
+                "holds a study",
+                "entrobot study --resume",
+                "--force",
+            ],
+        ),
         (
             vec!["merge", s(&st), "--out", s(&res)],
             vec![s(&res), "entrobot reproduce", "--force"],
@@ -115,6 +127,16 @@ fn force_replaces_a_study_a_folder_or_another_result_as_a_whole() {
         !st.join("extra.txt").exists(),
         "the old study was not replaced whole"
     );
+    // A study replaced by a sweep, and back.
+    let sweep = ["sweep", PLAN, "--trials", "1", "--out", s(&st), "--force"];
+    ok(&sweep);
+    assert!(st.join("points.csv").exists() && !st.join("trials.csv").exists());
+    refused(
+        &sweep[..6],
+        &[s(&st), "holds a sweep", "entrobot sweep --resume"],
+    );
+    ok(&[&["study"][..], &SMALL, &["--out", s(&st), "--force"]].concat());
+    same_files(&ref_st, &st, &STUDY_FILES);
     // A user's folder, replaced by reproduce.
     std::fs::create_dir(&user).unwrap();
     std::fs::write(user.join("notes.txt"), "mine\n").unwrap();
