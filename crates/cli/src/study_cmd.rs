@@ -463,7 +463,8 @@ fn new_run(job: Job, common: &Common, writer: Writer) -> Result<study::Prepared>
     let prepared = if accepted.replace {
         entrobot_lab::results::replace_dir(&dir, || study::prepare_new(&dir, job, shard))?
     } else {
-        study::prepare_new(&dir, job, shard)?
+        // A signal waits for the directory, its lock and its header line to be written.
+        entrobot_lab::results::uninterrupted(|| study::prepare_new(&dir, job, shard))?
     };
     Ok(prepared)
 }

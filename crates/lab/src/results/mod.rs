@@ -44,5 +44,5 @@ pub use common::{Build, Invocation, MANIFEST, TOOL, WriteError};
 pub use contents::{Contents, contents, holds_reproduction};
 pub use lock::{DirLock, ExistingLocks, LockError, lock_existing};
 pub use read::ReproduceDir;
-pub use stage::{Transaction, clean_beside, remove_active_staging, replace_dir};
+pub use stage::{Transaction, clean_beside, remove_active_staging, replace_dir, uninterrupted};
 pub use table::{ReadError, ReadProblem};

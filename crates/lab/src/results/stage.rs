@@ -162,6 +162,16 @@ pub fn clean_beside(target: &Path) {
     }
 }
 
+/// Runs `f` with signals held off: [`remove_active_staging`] (a signal handler about to exit)
+/// waits until `f` returns — for a short step that must not be cut half-way, such as creating
+/// a study's directory, lock and first records line.
+pub fn uninterrupted<T>(f: impl FnOnce() -> T) -> T {
+    let active = ACTIVE.lock().unwrap_or_else(|e| e.into_inner());
+    let made = f();
+    drop(active);
+    made
+}
+
 /// Replaces the existing directory `target` (an earlier result the caller has checked, and
 /// whose locks it holds) by the one `make` creates at the same path: `target` is first moved
 /// aside (to `PARENT/.NAME.entrobot-old-PID-K`), then `make` runs; once it has succeeded the
