@@ -78,52 +78,82 @@ pub fn base64(bytes: &[u8]) -> String {
 
 /// Encodes moves as described in the module documentation.
 pub fn encode_moves(moves: &[Move]) -> Vec<u8> {
-    let mut out = Vec::with_capacity(moves.len() * 9);
-    let (mut px, mut py, mut ph, mut pc, mut pp) = (0i64, 0i64, 0i64, 0i64, 0i64);
-    let mut cum = 0f64;
-    for m in moves {
-        cum += m.reward;
+    let mut e = Encoder::with_capacity(moves.len());
+    moves.iter().for_each(|m| e.push(m));
+    e.out
+}
+
+/// The encoder of [`encode_moves`], one move at a time (a learning trial of millions of moves
+/// is encoded as it is streamed from `learning.csv`, never held as moves).
+struct Encoder {
+    out: Vec<u8>,
+    prev: (i64, i64, i64, i64, i64),
+    cum: f64,
+    n: usize,
+    first_t: Option<u64>,
+}
+
+impl Encoder {
+    fn with_capacity(moves: usize) -> Encoder {
+        Encoder {
+            out: Vec::with_capacity(moves.saturating_mul(9)),
+            prev: (0, 0, 0, 0, 0),
+            cum: 0.0,
+            n: 0,
+            first_t: None,
+        }
+    }
+
+    fn push(&mut self, m: &Move) {
+        let (px, py, ph, pc, pp) = self.prev;
+        self.cum += m.reward;
         let x = (m.x * XY_SCALE).round() as i64;
         let y = (m.y * XY_SCALE).round() as i64;
         let h = (m.heading * HEADING_SCALE).round() as i64;
-        let c = (cum * REWARD_SCALE).round() as i64;
+        let c = (self.cum * REWARD_SCALE).round() as i64;
         let p = m.policy as i64;
-        varint(&mut out, zigzag(x - px));
-        varint(&mut out, zigzag(y - py));
-        varint(&mut out, zigzag(h - ph));
+        let out = &mut self.out;
+        varint(out, zigzag(x - px));
+        varint(out, zigzag(y - py));
+        varint(out, zigzag(h - ph));
         varint(
-            &mut out,
+            out,
             (m.state as u64) | (m.action as u64) << 4 | (m.explore as u64) << 7,
         );
-        varint(&mut out, zigzag(c - pc));
-        varint(&mut out, zigzag(p - pp));
-        (px, py, ph, pc, pp) = (x, y, h, c, p);
+        varint(out, zigzag(c - pc));
+        varint(out, zigzag(p - pp));
+        self.prev = (x, y, h, c, p);
+        self.n += 1;
+        self.first_t.get_or_insert(m.t);
     }
-    out
 }
 
 /// The replay page of `source`.
 pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportError> {
     let m = &r.manifest;
-    let (moves, title, kind) = match source {
-        ReplaySource::Learning => (
-            r.learning.as_slice(),
-            format!(
-                "Learning trial (seed {}, {} moves, {} policies)",
-                m.seed,
-                r.learning.len(),
-                r.policies.len()
-            ),
-            "learning",
-        ),
+    let mut enc = Encoder::with_capacity(0);
+    let (title, kind) = match source {
+        ReplaySource::Learning => {
+            enc = Encoder::with_capacity(r.learning.moves.min(1 << 24) as usize);
+            r.learning_moves(|m| enc.push(m))?;
+            (
+                format!(
+                    "Learning trial (seed {}, {} moves, {} policies)",
+                    m.seed,
+                    r.learning.moves,
+                    r.policies.len()
+                ),
+                "learning",
+            )
+        }
         ReplaySource::Policy(k) => {
             let t = r.trajectory(k).ok_or_else(|| ReportError::NoSuchPolicy {
                 policy: k,
                 file: r.dir.join("trajectories.csv"),
                 known: r.trajectories.iter().map(|(p, _)| *p).collect(),
             })?;
+            t.iter().for_each(|m| enc.push(m));
             (
-                t,
                 format!(
                     "Policy {k}: first frozen evaluation run (seed {}, {} moves)",
                     m.seed,
@@ -133,17 +163,20 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
             )
         }
     };
-    let mut seen = [false; 16];
-    for s in r.learning.iter().chain(moves) {
-        seen[s.state as usize] = true;
+    let counts = r.learning_state_counts();
+    let mut seen: [bool; 16] = std::array::from_fn(|s| counts[s] > 0);
+    if let ReplaySource::Policy(k) = source {
+        for s in r.trajectory(k).unwrap_or_default() {
+            seen[s.state as usize] = true;
+        }
     }
     let table_states: Vec<usize> = (0..16).filter(|&s| seen[s]).collect();
     let body = Body::of(&m.config.world);
     let meta = json!({
         "title": title,
         "kind": kind,
-        "n": moves.len(),
-        "first_t": moves.first().map_or(0, |m| m.t),
+        "n": enc.n,
+        "first_t": enc.first_t.unwrap_or(0),
         "arena": [m.config.world.arena_width, m.config.world.arena_height],
         "body": {
             "side": body.side,
@@ -163,7 +196,8 @@ pub fn replay_html(r: &Results, source: ReplaySource) -> Result<String, ReportEr
     let meta = serde_json::to_string(&meta)
         .expect("meta serialises")
         .replace("</", "<\\/");
-    let data = base64(&encode_moves(moves));
+    let data = base64(&enc.out);
+    drop(enc);
     Ok(TEMPLATE
         .replacen("{{TITLE}}", &esc(&title), 2)
         .replacen("{{TRAIL}}", &TRAIL.to_string(), 1)

@@ -393,7 +393,7 @@ fn every_figure_report_and_replay_from_a_real_directory() {
     assert_eq!(st.series.len(), 16);
     assert_eq!(
         st.series.iter().map(|s| s.points).sum::<usize>(),
-        r.learning.len()
+        r.learning.moves as usize
     );
     let t = texts(&roxmltree::Document::parse(&st.svg).unwrap());
     assert!(t.iter().any(|x| x == "10 = FR+RR"));

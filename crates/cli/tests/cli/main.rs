@@ -6,6 +6,7 @@ mod bad_input;
 mod commands;
 mod config;
 mod messages;
+mod report_validation;
 mod reproduce;
 mod rough_edges;
 mod safety;

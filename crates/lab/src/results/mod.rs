@@ -31,10 +31,12 @@
 
 pub mod checkpoints;
 mod common;
+mod consistency;
 mod contents;
 mod lock;
 pub mod moves;
 pub mod read;
+mod read_moves;
 pub mod reproduce;
 mod stage;
 pub mod study;
@@ -43,6 +45,6 @@ pub mod table;
 pub use common::{Build, Invocation, MANIFEST, TOOL, WriteError};
 pub use contents::{Contents, contents, holds_reproduction};
 pub use lock::{DirLock, LockError};
-pub use read::ReproduceDir;
+pub use read::{Learning, ReproduceDir};
 pub use stage::{Transaction, remove_active_staging};
 pub use table::{ReadError, ReadProblem};

@@ -6,14 +6,28 @@ use std::path::{Path, PathBuf};
 use entrobot_sim::{Action, SensorState};
 
 use super::common::MANIFEST;
+use super::consistency::{check_findings, check_runs, check_summary, inconsistent, key_line};
+use super::read_moves::{read_trajectories, stream_learning};
 use super::reproduce::{
     FINDINGS, FindingsFile, LEARNING, MeasureSummary, Move, POLICIES, PolicyRow, RUNS,
     ReproduceManifest, ReproduceRows, RunRow, SUFFIXES, SUMMARY, SummaryRow, TRAJECTORIES,
 };
-use super::table::{ReadError, ReadProblem, Table, read_json};
+use super::table::{ReadError, ReadProblem, Table, read_json, read_text};
+use crate::ConfigError;
 use crate::comparison::Comparison;
 use crate::findings::Finding;
 use crate::measures::{Measure, SequenceMeasure};
+
+/// What the report keeps of `learning.csv`, which can hold millions of moves: the file is
+/// validated record by record when the directory is read, and its moves are streamed again
+/// when a page needs them ([`ReproduceDir::learning_moves`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Learning {
+    /// Moves in the file (the sum of `policies.csv`'s `T`).
+    pub moves: u64,
+    /// How often each state (by bitmask) was met at the decision points.
+    pub state_counts: [u64; 16],
+}
 
 /// A reproduction's directory, read and checked: every file the report uses.
 #[derive(Debug, Clone)]
@@ -24,8 +38,9 @@ pub struct ReproduceDir {
     pub manifest: ReproduceManifest,
     /// `policies.csv`, in policy order.
     pub policies: Vec<PolicyRow>,
-    /// `learning.csv`: every move of the learning trial.
-    pub learning: Vec<Move>,
+    /// `learning.csv`, validated: its length and state counts (the moves themselves through
+    /// [`ReproduceDir::learning_moves`]).
+    pub learning: Learning,
     /// `trajectories.csv`: the first evaluation run of each policy, by policy number.
     pub trajectories: Vec<(u32, Vec<Move>)>,
     /// `summary.csv`, in policy order.
@@ -40,79 +55,38 @@ pub struct ReproduceDir {
 }
 
 impl ReproduceDir {
-    /// Reads every file that the report uses from `dir`, refusing the first problem with its
-    /// file and line.
+    /// Reads every file that the report uses from `dir` and checks them with the rules that
+    /// wrote them (the manifest's configuration as `--config` checks one, every file against
+    /// `policies.csv`, `runs.csv` against `summary.csv`), refusing the first problem with its
+    /// file and line. `learning.csv` and `runs.csv` are streamed, not held.
     pub fn read(dir: &Path) -> Result<ReproduceDir, ReadError> {
-        let manifest_path = dir.join(MANIFEST);
-        // A study's or sweep's manifest (`kind`): its directory has pages of its own.
-        let head: serde_json::Value = read_json(&manifest_path)?;
-        let other = match head.get("kind").and_then(|k| k.as_str()) {
-            Some("study") => Some(
-                "this is a study directory: its page is study.html (written by entrobot study)",
-            ),
-            Some("sweep") => Some(
-                "this is a sweep directory: its results are points.csv, summary.txt and figures/sweep.svg (written by entrobot sweep)",
-            ),
-            _ => None,
-        };
-        if let Some(what) = other {
-            return Err(ReadError::new(
-                &manifest_path,
-                None,
-                ReadProblem::OtherKind(what),
-            ));
-        }
-        let manifest: ReproduceManifest = serde_json::from_value(head)
-            .map_err(|e| ReadError::new(&manifest_path, None, ReadProblem::Json(e.to_string())))?;
+        let manifest = read_manifest(&dir.join(MANIFEST))?;
         let policies = read_policies(&dir.join(POLICIES))?;
-        let learning = read_moves(&dir.join(LEARNING), true)?;
-        let traj = read_moves(&dir.join(TRAJECTORIES), false)?;
+        let mut state_counts = [0u64; 16];
+        let moves = stream_learning(&dir.join(LEARNING), &policies, |m| {
+            state_counts[m.state as usize] += 1;
+        })?;
+        let trajectories = read_trajectories(&dir.join(TRAJECTORIES), &policies)?;
         let summary = read_summary(&dir.join(SUMMARY))?;
+        check_summary(&dir.join(SUMMARY), &summary, &policies, &manifest)?;
+        check_runs(&dir.join(RUNS), &summary)?;
+        let findings_path = dir.join(FINDINGS);
+        let file: FindingsFile = read_json(&findings_path)?;
+        check_findings(&findings_path, &file, &manifest, policies.len())?;
         let FindingsFile {
             findings,
             trial,
             comparison,
             ..
-        } = read_json(&dir.join(FINDINGS))?;
-
-        let numbers: Vec<u32> = policies.iter().map(|p| p.number).collect();
-        let known = |n: u32| numbers.contains(&n);
-        let unknown = |file: &str, i: usize, m: &Move| {
-            ReadError::new(
-                &dir.join(file),
-                Some(i as u64 + 2),
-                ReadProblem::UnknownPolicy(m.policy),
-            )
-        };
-        if let Some((i, m)) = learning.iter().enumerate().find(|(_, m)| !known(m.policy)) {
-            return Err(unknown(LEARNING, i, m));
-        }
-        let snum: Vec<u32> = summary.iter().map(|s| s.policy).collect();
-        if snum != numbers {
-            return Err(ReadError::new(
-                &dir.join(SUMMARY),
-                None,
-                ReadProblem::PolicySets {
-                    found: snum,
-                    expected: numbers,
-                },
-            ));
-        }
-        let mut trajectories: Vec<(u32, Vec<Move>)> = Vec::new();
-        for (i, m) in traj.into_iter().enumerate() {
-            if !known(m.policy) {
-                return Err(unknown(TRAJECTORIES, i, &m));
-            }
-            match trajectories.last_mut() {
-                Some((p, v)) if *p == m.policy => v.push(m),
-                _ => trajectories.push((m.policy, vec![m])),
-            }
-        }
+        } = file;
         Ok(ReproduceDir {
             dir: dir.to_path_buf(),
             manifest,
             policies,
-            learning,
+            learning: Learning {
+                moves,
+                state_counts,
+            },
             trajectories,
             summary,
             findings,
@@ -121,18 +95,39 @@ impl ReproduceDir {
         })
     }
 
-    /// Reads every file, `runs.csv` too, as the rows they were written from.
+    /// Reads every file, `runs.csv` and all of `learning.csv` too, as the rows they were
+    /// written from.
     pub fn read_rows(dir: &Path) -> Result<ReproduceRows, ReadError> {
         let d = ReproduceDir::read(dir)?;
+        let mut learning = Vec::with_capacity(d.learning.moves as usize);
+        d.learning_moves(|m| learning.push(*m))?;
         Ok(ReproduceRows {
             findings: read_json(&dir.join(FINDINGS))?,
             runs: read_runs(&dir.join(RUNS))?,
             trajectories: d.trajectories.into_iter().flat_map(|(_, v)| v).collect(),
             manifest: d.manifest,
             policies: d.policies,
-            learning: d.learning,
+            learning,
             summary: d.summary,
         })
+    }
+
+    /// Streams every move of `learning.csv`, in order, to `each`, checking the file again
+    /// as [`ReproduceDir::read`] did (it may have changed since).
+    pub fn learning_moves(&self, mut each: impl FnMut(&Move)) -> Result<(), ReadError> {
+        let path = self.dir.join(LEARNING);
+        let n = stream_learning(&path, &self.policies, |m| each(m))?;
+        if n != self.learning.moves {
+            return Err(ReadError::new(
+                &path,
+                None,
+                ReadProblem::Inconsistent(format!(
+                    "changed while it was read ({n} moves, {} before)",
+                    self.learning.moves
+                )),
+            ));
+        }
+        Ok(())
     }
 
     /// The first evaluation run of policy `number`, if recorded.
@@ -145,11 +140,7 @@ impl ReproduceDir {
 
     /// How often each state (by bitmask) was met at the decision points of the learning trial.
     pub fn learning_state_counts(&self) -> [u64; 16] {
-        let mut c = [0u64; 16];
-        for m in &self.learning {
-            c[m.state as usize] += 1;
-        }
-        c
+        self.learning.state_counts
     }
 
     /// The states met in the learning trial, in bitmask order.
@@ -166,7 +157,49 @@ impl ReproduceDir {
     }
 }
 
-const ACTION_WORDS: &str = "F L R A or N";
+/// `manifest.json`: a reproduction's (a study's or sweep's is refused with where its pages
+/// are), its configuration one that `--config` accepts, its seed that configuration's.
+fn read_manifest(path: &Path) -> Result<ReproduceManifest, ReadError> {
+    // A study's or sweep's manifest (`kind`): its directory has pages of its own.
+    let head: serde_json::Value = read_json(path)?;
+    let other = match head.get("kind").and_then(|k| k.as_str()) {
+        Some("study") => {
+            Some("this is a study directory: its page is study.html (written by entrobot study)")
+        }
+        Some("sweep") => Some(
+            "this is a sweep directory: its results are points.csv, summary.txt and figures/sweep.svg (written by entrobot sweep)",
+        ),
+        _ => None,
+    };
+    if let Some(what) = other {
+        return Err(ReadError::new(path, None, ReadProblem::OtherKind(what)));
+    }
+    let manifest: ReproduceManifest = serde_json::from_value(head)
+        .map_err(|e| ReadError::new(path, None, ReadProblem::Json(e.to_string())))?;
+    if let Err(e) = manifest.config.clone().validate() {
+        let key = e.key().map(|k| format!("config.{k}"));
+        let line = match &key {
+            Some(k) => key_line(&read_text(path)?, k),
+            None => None,
+        };
+        let message = match e {
+            ConfigError::Range { param, .. } => param.to_string(),
+            e => e.to_string(),
+        };
+        return Err(ReadError::new(path, line, ReadProblem::Config(message)));
+    }
+    if manifest.seed != manifest.config.seed {
+        return Err(inconsistent(
+            path,
+            key_line(&read_text(path)?, "seed"),
+            format!(
+                "seed {} differs from the configuration's seed {}",
+                manifest.seed, manifest.config.seed
+            ),
+        ));
+    }
+    Ok(manifest)
+}
 
 fn read_policies(path: &Path) -> Result<Vec<PolicyRow>, ReadError> {
     let t = Table::read(path)?;
@@ -202,92 +235,38 @@ fn read_policies(path: &Path) -> Result<Vec<PolicyRow>, ReadError> {
                 },
             ));
         }
-        out.push(PolicyRow {
+        let row = PolicyRow {
             number,
             first_move: t.parse(*line, rec, cf, "first_move")?,
             moves: t.parse(*line, rec, ct, "T")?,
             actions,
-        });
+        };
+        // Each policy takes effect where the one before it ends; the first at move 0.
+        let starts = out
+            .last()
+            .map_or(Some(0), |p: &PolicyRow| p.first_move.checked_add(p.moves));
+        if starts != Some(row.first_move) {
+            return Err(t.err(
+                *line,
+                ReadProblem::Inconsistent(format!(
+                    "column `first_move`: {} where the policy before it ends at move {}",
+                    row.first_move,
+                    starts.map_or("past 2^64".to_string(), |s| s.to_string())
+                )),
+            ));
+        }
+        if row.moves == 0 {
+            return Err(t.err(
+                *line,
+                ReadProblem::Inconsistent(
+                    "column `T`: 0 moves (a policy is in effect for at least one)".into(),
+                ),
+            ));
+        }
+        out.push(row);
     }
     if out.is_empty() {
         return Err(ReadError::new(path, None, ReadProblem::NoRows("policies")));
-    }
-    Ok(out)
-}
-
-fn read_moves(path: &Path, learning: bool) -> Result<Vec<Move>, ReadError> {
-    let t = Table::read(path)?;
-    let c = |n| t.col(n);
-    let (ct, cx, cy, ch, cs, ca, cr, cp) = (
-        c("t")?,
-        c("x")?,
-        c("y")?,
-        c("heading")?,
-        c("state")?,
-        c("action")?,
-        c("reward")?,
-        c("policy")?,
-    );
-    let ce = if learning { Some(c("explore")?) } else { None };
-    let mut out = Vec::with_capacity(t.rows().len());
-    for (line, rec) in t.rows() {
-        let line = *line;
-        let state: u8 = t.parse(line, rec, cs, "state")?;
-        if state >= 16 {
-            return Err(t.err(
-                line,
-                ReadProblem::NotOneOf {
-                    column: "state".into(),
-                    value: state.to_string(),
-                    expected: "a state (0-15)",
-                },
-            ));
-        }
-        let a = t.text(rec, ca);
-        let action = Action::ALL
-            .iter()
-            .position(|x| x.letter() == a)
-            .ok_or_else(|| {
-                t.err(
-                    line,
-                    ReadProblem::NotOneOf {
-                        column: "action".into(),
-                        value: a.to_string(),
-                        expected: ACTION_WORDS,
-                    },
-                )
-            })?;
-        let explore = match ce {
-            None => false,
-            Some(ce) => match t.text(rec, ce) {
-                "0" => false,
-                "1" => true,
-                e => {
-                    return Err(t.err(
-                        line,
-                        ReadProblem::NotOneOf {
-                            column: "explore".into(),
-                            value: e.to_string(),
-                            expected: "0 or 1",
-                        },
-                    ));
-                }
-            },
-        };
-        out.push(Move {
-            t: t.parse(line, rec, ct, "t")?,
-            x: t.f64(line, rec, cx, "x")?,
-            y: t.f64(line, rec, cy, "y")?,
-            heading: t.f64(line, rec, ch, "heading")?,
-            state,
-            action: action as u8,
-            reward: t.f64(line, rec, cr, "reward")?,
-            explore,
-            policy: t.parse(line, rec, cp, "policy")?,
-        });
-    }
-    if out.is_empty() {
-        return Err(ReadError::new(path, None, ReadProblem::NoRows("moves")));
     }
     Ok(out)
 }

@@ -1,5 +1,6 @@
 //! Reading result tables: a CSV file read whole with its header index and the file line of
-//! every record, and typed cells whose errors name the file, the line and the column.
+//! every record ([`Table::read`]) or record by record ([`Table::stream`]), and typed cells
+//! whose errors name the file, the line and the column.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -85,6 +86,13 @@ pub enum ReadProblem {
         /// Those of `policies.csv`.
         expected: Vec<u32>,
     },
+    /// A manifest's configuration that `--config` would refuse: the key, its value and why.
+    #[error("configuration refused as `--config` would refuse it: {0}")]
+    Config(String),
+    /// A value that contradicts another of the same file or of another file of the result
+    /// (the writer never writes it): what and where, in words.
+    #[error("{0}")]
+    Inconsistent(String),
     /// The header differs from the one this version writes.
     #[error("header `{found}` differs from `{expected}`")]
     Header {
@@ -172,18 +180,7 @@ impl Table {
             .collect();
         let mut rows = Vec::new();
         for rec in r.records() {
-            let rec = rec.map_err(|e| {
-                let problem = match e.kind() {
-                    csv::ErrorKind::UnequalLengths {
-                        expected_len, len, ..
-                    } => ReadProblem::FieldCount {
-                        found: *len,
-                        expected: *expected_len,
-                    },
-                    _ => ReadProblem::Csv(e.to_string()),
-                };
-                ReadError::new(path, line_of(&e), problem)
-            })?;
+            let rec = rec.map_err(|e| ReadError::new(path, line_of(&e), csv_problem(&e)))?;
             let line = rec.position().map_or(0, |p| p.line());
             rows.push((line, rec));
         }
@@ -192,6 +189,38 @@ impl Table {
             header,
             index,
             rows,
+        })
+    }
+
+    /// Opens `path` for reading record by record ([`Rows::next`]): the header is read and
+    /// checked as [`Table::read`] does, the records are not (a file of millions of rows is
+    /// validated without holding it).
+    pub fn stream(path: &Path) -> Result<Rows, ReadError> {
+        let file = std::fs::File::open(path)
+            .map_err(|e| ReadError::new(path, None, ReadProblem::Unreadable(e.to_string())))?;
+        let mut reader = csv::ReaderBuilder::new().from_reader(std::io::BufReader::new(file));
+        let headers = reader
+            .headers()
+            .map_err(|e| ReadError::new(path, csv_line(&e).or(Some(1)), csv_problem(&e)))?
+            .clone();
+        if headers.is_empty() || (headers.len() == 1 && headers[0].is_empty()) {
+            return Err(ReadError::new(path, Some(1), ReadProblem::NoHeader));
+        }
+        let header: Vec<String> = headers.iter().map(String::from).collect();
+        let index = header
+            .iter()
+            .enumerate()
+            .map(|(i, h)| (h.clone(), i))
+            .collect();
+        Ok(Rows {
+            table: Table {
+                path: path.to_path_buf(),
+                header,
+                index,
+                rows: Vec::new(),
+            },
+            reader,
+            record: csv::StringRecord::new(),
         })
     }
 
@@ -299,6 +328,54 @@ impl Table {
         match self.text(rec, col).trim() {
             "" => Ok(None),
             _ => self.f64(line, rec, col, what).map(Some),
+        }
+    }
+}
+
+/// The file line of a CSV error, when it has one.
+fn csv_line(e: &csv::Error) -> Option<u64> {
+    e.position().map(|p| p.line())
+}
+
+/// What a CSV error is: a ragged record, invalid UTF-8 or another refusal of the parser.
+fn csv_problem(e: &csv::Error) -> ReadProblem {
+    match e.kind() {
+        csv::ErrorKind::UnequalLengths {
+            expected_len, len, ..
+        } => ReadProblem::FieldCount {
+            found: *len,
+            expected: *expected_len,
+        },
+        _ => ReadProblem::Csv(e.to_string()),
+    }
+}
+
+/// A CSV file read record by record ([`Table::stream`]): its header and column index in
+/// [`Rows::table`] (whose typed cells and errors serve each record), one record held at a
+/// time.
+pub struct Rows {
+    /// The header and its index (no records).
+    pub table: Table,
+    reader: csv::Reader<std::io::BufReader<std::fs::File>>,
+    record: csv::StringRecord,
+}
+
+impl Rows {
+    /// The next record's file line, the table (for its typed cells) and the record; `None`
+    /// at the end; a ragged or unparsable record is refused with its line.
+    #[allow(clippy::should_implement_trait)]
+    pub fn next(&mut self) -> Result<Option<(u64, &Table, &csv::StringRecord)>, ReadError> {
+        match self.reader.read_record(&mut self.record) {
+            Ok(false) => Ok(None),
+            Ok(true) => {
+                let line = self.record.position().map_or(0, |p| p.line());
+                Ok(Some((line, &self.table, &self.record)))
+            }
+            Err(e) => Err(ReadError::new(
+                &self.table.path,
+                csv_line(&e),
+                csv_problem(&e),
+            )),
         }
     }
 }

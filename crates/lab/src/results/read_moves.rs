@@ -1,0 +1,244 @@
+//! Reading the moves of `learning.csv` (streamed, never held whole) and `trajectories.csv`,
+//! each move checked against the rules that wrote it: its `state_name` names its `state`,
+//! its `t` runs 0, 1, 2, …, its policy is the one `policies.csv` has in effect.
+
+use std::path::Path;
+
+use entrobot_sim::{Action, SensorState};
+
+use super::moves::Move;
+use super::reproduce::PolicyRow;
+use super::table::{ReadError, ReadProblem, Table};
+
+const ACTION_WORDS: &str = "F L R A or N";
+
+/// The columns of a move of `learning.csv` (`explore` is `Some`) or `trajectories.csv`.
+struct MoveColumns {
+    t: usize,
+    x: usize,
+    y: usize,
+    heading: usize,
+    state: usize,
+    state_name: usize,
+    action: usize,
+    reward: usize,
+    policy: usize,
+    explore: Option<usize>,
+}
+
+impl MoveColumns {
+    fn of(t: &Table, learning: bool) -> Result<MoveColumns, ReadError> {
+        let c = |n| t.col(n);
+        Ok(MoveColumns {
+            t: c("t")?,
+            x: c("x")?,
+            y: c("y")?,
+            heading: c("heading")?,
+            state: c("state")?,
+            state_name: c("state_name")?,
+            action: c("action")?,
+            reward: c("reward")?,
+            policy: c("policy")?,
+            explore: if learning { Some(c("explore")?) } else { None },
+        })
+    }
+
+    /// The move of one record, every cell checked (`state_name` must name `state`).
+    fn parse(&self, t: &Table, line: u64, rec: &csv::StringRecord) -> Result<Move, ReadError> {
+        let state: u8 = t.parse(line, rec, self.state, "state")?;
+        if state >= 16 {
+            return Err(t.err(
+                line,
+                ReadProblem::NotOneOf {
+                    column: "state".into(),
+                    value: state.to_string(),
+                    expected: "a state (0-15)",
+                },
+            ));
+        }
+        let name = t.text(rec, self.state_name);
+        let expected = SensorState::from_bits(state).name();
+        if name != expected {
+            return Err(t.err(
+                line,
+                ReadProblem::Inconsistent(format!(
+                    "column `state_name`: `{name}` contradicts state {state} (`{expected}`)"
+                )),
+            ));
+        }
+        let a = t.text(rec, self.action);
+        let action = Action::ALL
+            .iter()
+            .position(|x| x.letter() == a)
+            .ok_or_else(|| {
+                t.err(
+                    line,
+                    ReadProblem::NotOneOf {
+                        column: "action".into(),
+                        value: a.to_string(),
+                        expected: ACTION_WORDS,
+                    },
+                )
+            })?;
+        let explore = match self.explore {
+            None => false,
+            Some(ce) => match t.text(rec, ce) {
+                "0" => false,
+                "1" => true,
+                e => {
+                    return Err(t.err(
+                        line,
+                        ReadProblem::NotOneOf {
+                            column: "explore".into(),
+                            value: e.to_string(),
+                            expected: "0 or 1",
+                        },
+                    ));
+                }
+            },
+        };
+        Ok(Move {
+            t: t.parse(line, rec, self.t, "t")?,
+            x: t.f64(line, rec, self.x, "x")?,
+            y: t.f64(line, rec, self.y, "y")?,
+            heading: t.f64(line, rec, self.heading, "heading")?,
+            state,
+            action: action as u8,
+            reward: t.f64(line, rec, self.reward, "reward")?,
+            explore,
+            policy: t.parse(line, rec, self.policy, "policy")?,
+        })
+    }
+}
+
+/// Streams `learning.csv` to `each`, record by record, checking each move as the writer
+/// wrote it: `t` runs 0, 1, 2, …; its policy is the one of `policies` in effect at `t`
+/// (`first_move ≤ t < first_move + T`); the file ends where the last policy does (its
+/// length is the sum of `T`). Returns the number of moves.
+pub(super) fn stream_learning(
+    path: &Path,
+    policies: &[PolicyRow],
+    mut each: impl FnMut(&Move),
+) -> Result<u64, ReadError> {
+    let mut rows = Table::stream(path)?;
+    let cols = MoveColumns::of(&rows.table, true)?;
+    let total: u64 = policies.iter().map(|p| p.moves).sum();
+    let mut n = 0u64;
+    let mut current = 0usize;
+    let mut last_line = 1u64;
+    while let Some((line, t, rec)) = rows.next()? {
+        let m = cols.parse(t, line, rec)?;
+        last_line = line;
+        if m.t != n {
+            return Err(t.err(
+                line,
+                ReadProblem::Inconsistent(format!(
+                    "column `t`: {} where move {n} was expected (t runs 0, 1, 2, …)",
+                    m.t
+                )),
+            ));
+        }
+        while current < policies.len()
+            && n >= policies[current].first_move + policies[current].moves
+        {
+            current += 1;
+        }
+        let Some(p) = policies.get(current) else {
+            return Err(t.err(
+                line,
+                ReadProblem::Inconsistent(format!(
+                    "move {n} is past the learning trial's end: the T of policies.csv sum to {total} moves"
+                )),
+            ));
+        };
+        if m.policy != p.number {
+            return Err(t.err(
+                line,
+                ReadProblem::Inconsistent(format!(
+                    "column `policy`: {} where policies.csv has policy {} in effect at move {n}",
+                    m.policy, p.number
+                )),
+            ));
+        }
+        each(&m);
+        n += 1;
+    }
+    if n == 0 {
+        return Err(ReadError::new(path, None, ReadProblem::NoRows("moves")));
+    }
+    if n != total {
+        return Err(ReadError::new(
+            path,
+            Some(last_line + 1),
+            ReadProblem::Inconsistent(format!(
+                "ends after {n} moves where the T of policies.csv sum to {total}"
+            )),
+        ));
+    }
+    Ok(n)
+}
+
+/// `trajectories.csv`: the first evaluation run of each policy of `policies`, in policy
+/// order, each once, its `t` running 0, 1, 2, ….
+pub(super) fn read_trajectories(
+    path: &Path,
+    policies: &[PolicyRow],
+) -> Result<Vec<(u32, Vec<Move>)>, ReadError> {
+    let mut rows = Table::stream(path)?;
+    let cols = MoveColumns::of(&rows.table, false)?;
+    let mut out: Vec<(u32, Vec<Move>)> = Vec::new();
+    while let Some((line, t, rec)) = rows.next()? {
+        let m = cols.parse(t, line, rec)?;
+        if !policies.iter().any(|p| p.number == m.policy) {
+            return Err(t.err(line, ReadProblem::UnknownPolicy(m.policy)));
+        }
+        match out.last_mut() {
+            Some((p, v)) if *p == m.policy => {
+                if m.t != v.len() as u64 {
+                    return Err(t.err(
+                        line,
+                        ReadProblem::Inconsistent(format!(
+                            "column `t`: {} where move {} of policy {p}'s run was expected (t runs 0, 1, 2, …)",
+                            m.t,
+                            v.len()
+                        )),
+                    ));
+                }
+                v.push(m)
+            }
+            last => {
+                if let Some((p, _)) = last
+                    && m.policy <= *p
+                {
+                    return Err(t.err(
+                        line,
+                        ReadProblem::Inconsistent(format!(
+                            "column `policy`: {} after policy {p} (each policy's run once, in policy order)",
+                            m.policy
+                        )),
+                    ));
+                }
+                if m.t != 0 {
+                    return Err(t.err(
+                        line,
+                        ReadProblem::Inconsistent(format!(
+                            "column `t`: {} where policy {}'s run starts at move 0",
+                            m.t, m.policy
+                        )),
+                    ));
+                }
+                out.push((m.policy, vec![m]))
+            }
+        }
+    }
+    let found: Vec<u32> = out.iter().map(|(p, _)| *p).collect();
+    let expected: Vec<u32> = policies.iter().map(|p| p.number).collect();
+    if found != expected {
+        return Err(ReadError::new(
+            path,
+            None,
+            ReadProblem::PolicySets { found, expected },
+        ));
+    }
+    Ok(out)
+}
