@@ -295,12 +295,13 @@ impl RunCounts {
         }
     }
 
-    /// The sequence measures, if the sequences were kept and the run has at least two moves
-    /// (else `None`).
+    /// The sequence measures, if the sequences were kept and the run has at least
+    /// [`MAX_BLOCK`] moves (else `None`: a shorter run has no block of the longest length,
+    /// whose entropy would be NaN).
     pub fn sequence_measures(&self) -> Option<SequenceMeasures> {
         use entrobot_info as info;
         let (states, actions) = self.sequences.as_ref()?;
-        if states.len() < 2 {
+        if states.len() < MAX_BLOCK as usize {
             return None;
         }
         let mut out = [0.0; SequenceMeasure::COUNT];

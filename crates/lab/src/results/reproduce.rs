@@ -312,7 +312,7 @@ pub struct ReproduceRows {
 }
 
 /// Whether every run of every policy has its sequence measures (a reproduction does, unless
-/// a run is shorter than two moves).
+/// a run is shorter than [`MAX_BLOCK`](crate::measures::MAX_BLOCK) moves).
 fn has_sequences(rep: &Reproduction) -> bool {
     rep.policies
         .iter()
