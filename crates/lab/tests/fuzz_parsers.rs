@@ -1,8 +1,8 @@
 //! Fuzzing of the parsers users feed the lab (issue 13, "A fuzz target"), on stable Rust with
 //! proptest: configuration TOML (`Sources` → `Validated`), sweep plans, `analyze`'s CSV/TSV,
-//! `records.jsonl`, the `--ladder` and `--shard` flags, estimator names, and the report's
-//! CSV/JSON readers (`ReproduceDir::read`, given mutated valid result files: byte flips,
-//! truncations, inserted and deleted fields and lines). Every input must be refused with a
+//! `records.jsonl`, the `--ladder` and `--shard` flags, estimator names, and the results
+//! readers (`ReproduceDir::read` and a study's typed readers, given mutated valid result
+//! files: byte flips, truncations, inserted and deleted fields and lines). Every input must be refused with a
 //! clean one-line error or accepted with finite results: never a panic or an abort.
 //!
 //! `cargo test` runs a bounded number of cases per target (seconds). A longer run sets the
@@ -23,6 +23,7 @@ use entrobot_lab::config::{Origin, Sources};
 use entrobot_lab::effects::parse_ladder;
 use entrobot_lab::experiment::reproduce;
 use entrobot_lab::results::reproduce::{ReproduceRows, write_reproduction};
+use entrobot_lab::results::study as files;
 use entrobot_lab::results::{Invocation, ReproduceDir};
 use entrobot_lab::study::{self, Job, RecordsReader, RunOptions, Shard, parse_plan};
 use entrobot_lab::{ConfigError, ExperimentConfig};
@@ -479,6 +480,7 @@ fn fixtures() -> &'static (tempfile::TempDir, Vec<u8>) {
         };
         study::run_units(&mut p, &opts).unwrap();
         drop(p);
+        study::finish(&dir, invocation()).unwrap().commit().unwrap();
         let records = std::fs::read(dir.join("records.jsonl")).unwrap();
         write_reproduction(
             &tmp.path().join("rep"),
@@ -572,8 +574,66 @@ proptest! {
     }
 }
 
+/// The study files with a typed reader: name and reader (errors as text).
+type StudyReader = fn(&Path) -> Result<(), String>;
+
+const STUDY_FILES: [(&str, StudyReader); 6] = [
+    (files::BY_TIME, |p| stats(p, "t")),
+    (files::BY_STAGE, |p| stats(p, "stage")),
+    (files::FINDINGS, |p| {
+        let rows = files::read_findings(p).map_err(|e| e.to_string())?;
+        let finite = |v: Option<f64>| v.is_none_or(f64::is_finite);
+        assert!(
+            rows.iter()
+                .all(|r| finite(r.fraction) && finite(r.ci_low) && finite(r.ci_high))
+        );
+        Ok(())
+    }),
+    (files::POWER, |p| {
+        files::read_power(p).map(drop).map_err(|e| e.to_string())
+    }),
+    (files::EFFECTS_CSV, |p| {
+        files::read_effects(p).map(drop).map_err(|e| e.to_string())
+    }),
+    (files::SUMMARY_JSON, |p| {
+        files::read_summary(p).map(drop).map_err(|e| e.to_string())
+    }),
+];
+
+fn stats(path: &Path, label: &str) -> Result<(), String> {
+    let rows = files::read_stats(path, label).map_err(|e| e.to_string())?;
+    for r in rows {
+        assert!(r.mean.is_finite(), "{r:?}");
+        assert!(
+            [r.sd, r.ci_low, r.ci_high]
+                .iter()
+                .all(|v| v.is_none_or(f64::is_finite))
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(cases(96))]
+
+    #[test]
+    fn mutated_study_files_are_refused_cleanly(file in 0..STUDY_FILES.len(), e in edits()) {
+        let (name, reader) = STUDY_FILES[file];
+        let valid = std::fs::read(fixtures().0.path().join("study").join(name)).unwrap();
+        let tmp = tempfile::tempdir().unwrap();
+        let path = tmp.path().join(name);
+        std::fs::write(&path, mutate(&valid, &e)).unwrap();
+        if let Err(m) = reader(&path) {
+            one_line(&m);
+        }
+    }
+}
+
 #[test]
 fn the_fixtures_are_accepted() {
+    for (name, reader) in STUDY_FILES {
+        reader(&fixtures().0.path().join("study").join(name)).unwrap_or_else(|e| panic!("{e}"));
+    }
     check_records(&fixtures().1);
     let r = ReproduceDir::read(&fixtures().0.path().join("rep")).unwrap();
     assert_eq!(r.learning.moves, 200);
