@@ -8,6 +8,7 @@ mod config;
 mod force;
 mod interrupts;
 mod messages;
+mod report_validation;
 mod reproduce;
 mod rough_edges;
 mod safety;
