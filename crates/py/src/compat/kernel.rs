@@ -47,6 +47,46 @@ pub(super) fn narrow(s: &[i32]) -> (Vec<u8>, i32, i32) {
     narrow_body(s)
 }
 
+/// `(min, max)` of `s` (`(i32::MAX, i32::MIN)` when empty), reading it once without a copy
+/// (the plain loop: the compiler's vector min/max reductions).
+#[inline(always)]
+fn range_body(s: &[i32]) -> (i32, i32) {
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for &x in s {
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    (lo, hi)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn range_avx2(s: &[i32]) -> (i32, i32) {
+    range_body(s)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn range_avx512(s: &[i32]) -> (i32, i32) {
+    range_body(s)
+}
+
+/// The smallest and largest value of `s`, vectorised where the CPU allows.
+pub(super) fn range(s: &[i32]) -> (i32, i32) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the running CPU supports AVX-512 F, checked just above.
+            return unsafe { range_avx512(s) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the running CPU supports AVX2, checked just above.
+            return unsafe { range_avx2(s) };
+        }
+    }
+    range_body(s)
+}
+
 /// A symbol as a digit of a joint code.
 pub(super) trait Sym: Copy {
     fn code(self) -> u32;
@@ -294,33 +334,75 @@ pub(super) fn dense_pass<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, 
     dense_pass_body(vars, l, per_run, pass)
 }
 
+/// Symbols per chunk of [`byte_counts`]: the chunk stays in L1 between its passes.
+const COUNT_CHUNK: usize = 4096;
+
+/// The counts of the states `0..G` of a chunk whose states are all below `G`, in one pass of
+/// vector compares (`G` counters in registers, no table).
+#[inline(always)]
+fn small_counts<const G: usize>(chunk: &[i32], total: &mut [u64]) {
+    let mut c = [0u32; G];
+    for &v in chunk {
+        for (s, c) in c.iter_mut().enumerate() {
+            *c += u32::from(v as u32 == s as u32);
+        }
+    }
+    for (t, &c) in total.iter_mut().zip(&c) {
+        *t += u64::from(c);
+    }
+}
+
 /// Counts of the states `0..=255` of `s` (indexed by state), or `None` if a state is outside
-/// that range (negative or larger): one pass, no copy, four interleaved tables.
+/// that range (negative or larger): one pass, no copy. Chunk by chunk: the largest state
+/// (as `u32`: a negative one is larger than 255); below 8, the counts by vector compares,
+/// else four interleaved tables.
 #[inline(always)]
 fn byte_counts_body(s: &[i32]) -> Option<Vec<u64>> {
-    let mut total = vec![0u64; 257];
-    for big in s.chunks(1 << 30) {
-        let mut t = [[0u32; 257]; 4];
-        let quads = big.chunks_exact(4);
-        let tail = quads.remainder();
-        for q in quads {
-            for j in 0..4 {
-                t[j][(q[j] as u32).min(256) as usize] += 1;
-            }
-        }
-        for &v in tail {
-            t[0][(v as u32).min(256) as usize] += 1;
-        }
-        for row in &t {
-            for (o, &c) in total.iter_mut().zip(row.iter()) {
-                *o += u64::from(c);
+    let mut total = vec![0u64; 256];
+    let mut t = [[0u32; 256]; 4];
+    let mut in_tables = 0usize;
+    for chunk in s.chunks(COUNT_CHUNK) {
+        let hi = chunk.iter().fold(0u32, |m, &v| m.max(v as u32));
+        match hi {
+            0 => total[0] += chunk.len() as u64,
+            1 => small_counts::<2>(chunk, &mut total),
+            2 => small_counts::<3>(chunk, &mut total),
+            3 => small_counts::<4>(chunk, &mut total),
+            4 => small_counts::<5>(chunk, &mut total),
+            5 => small_counts::<6>(chunk, &mut total),
+            6 => small_counts::<7>(chunk, &mut total),
+            7 => small_counts::<8>(chunk, &mut total),
+            256.. => return None,
+            _ => {
+                let quads = chunk.chunks_exact(4);
+                let tail = quads.remainder();
+                for q in quads {
+                    for j in 0..4 {
+                        t[j][q[j] as usize] += 1;
+                    }
+                }
+                for &v in tail {
+                    t[0][v as usize] += 1;
+                }
+                in_tables += chunk.len();
+                // The u32 tables never hold more than 2^30 + one chunk.
+                if in_tables > 1 << 30 {
+                    for row in &mut t {
+                        for (o, c) in total.iter_mut().zip(row.iter_mut()) {
+                            *o += u64::from(*c);
+                            *c = 0;
+                        }
+                    }
+                    in_tables = 0;
+                }
             }
         }
     }
-    if total[256] != 0 {
-        return None;
+    for row in &t {
+        for (o, &c) in total.iter_mut().zip(row.iter()) {
+            *o += u64::from(c);
+        }
     }
-    total.truncate(256);
     Some(total)
 }
 
@@ -330,12 +412,26 @@ fn byte_counts_avx2(s: &[i32]) -> Option<Vec<u64>> {
     byte_counts_body(s)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw")]
+fn byte_counts_avx512(s: &[i32]) -> Option<Vec<u64>> {
+    byte_counts_body(s)
+}
+
 /// [`byte_counts_body`], vectorised where the CPU allows.
 pub(super) fn byte_counts(s: &[i32]) -> Option<Vec<u64>> {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the running CPU supports AVX2, checked just above.
-        return unsafe { byte_counts_avx2(s) };
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512bw")
+        {
+            // SAFETY: the running CPU supports AVX-512 F and BW, checked just above.
+            return unsafe { byte_counts_avx512(s) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the running CPU supports AVX2, checked just above.
+            return unsafe { byte_counts_avx2(s) };
+        }
     }
     byte_counts_body(s)
 }

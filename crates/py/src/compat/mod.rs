@@ -20,7 +20,7 @@ use pyo3::prelude::*;
 mod kernel;
 
 use kernel::{
-    Digit, Layout, Pass, byte_counts, byte_pair_counts, dense_pass, local_values, narrow,
+    Digit, Layout, Pass, byte_counts, byte_pair_counts, dense_pass, local_values, narrow, range,
 };
 
 /// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
@@ -54,6 +54,20 @@ fn pi_narrow<'py>(
         hi.into(),
         Some(PyArray1::from_vec(py, out).into_any()),
     ))
+}
+
+/// `(min, max)` of an `int32` array in one pass, without a copy (`(0, 0)` when empty): the
+/// Inform checks of the `pi_*` functions, which read PyInform's `int32` arrays as they are.
+#[pyfunction]
+fn pi_range(a: PyReadonlyArrayDyn<'_, i32>) -> PyResult<(i64, i64)> {
+    let s = a
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("the series must be a contiguous array"))?;
+    if s.is_empty() {
+        return Ok((0, 0));
+    }
+    let (lo, hi) = range(s);
+    Ok((lo.into(), hi.into()))
 }
 
 /// The local values of every window, as a numpy array.
@@ -473,6 +487,7 @@ fn pi_conditional_entropy_bytes(
 
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pi_narrow, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_range, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_block_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_active_info, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_entropy_rate, m)?)?;

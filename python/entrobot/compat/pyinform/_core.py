@@ -13,6 +13,7 @@ from ... import _entrobot
 from .error import EBASE, EKLONG, EKZERO, ENEGSTATE, ENOINITS, ESHORTSERIES, InformError
 
 __all__ = [
+    "bounds",
     "check_history",
     "check_negative",
     "common",
@@ -41,6 +42,15 @@ def scan(xs: np.ndarray) -> tuple[int, int, np.ndarray | None]:
     return _entrobot.pi_narrow(xs)
 
 
+def bounds(xs: np.ndarray) -> tuple[int, int]:
+    """``(min, max)`` of a C-contiguous ``int32`` array in one pass, without a copy: for the
+    ``pi_*`` functions, which read PyInform's ``int32`` arrays as they are. An empty array
+    raises numpy's ``ValueError``, as PyInform's ``np.amax`` does."""
+    if xs.size == 0:
+        np.amax(xs)
+    return _entrobot.pi_range(xs)
+
+
 def common(*arrays: np.ndarray) -> list[np.ndarray]:
     """The symbol arrays in one dtype (the widest)."""
     dtype = np.result_type(*arrays)
@@ -64,15 +74,21 @@ def check_history(lo: int, n: int, m: int, b: int, k: int) -> None:
     check_negative(lo)
 
 
-def history_series(series, k):
+def history_series(series, k, local=False):
     """A series of block entropy, active information or entropy rate as Inform takes it —
-    PyInform's conversion and refusals, then Inform's checks: ``(symbols, n, m, b, k)``."""
+    PyInform's conversion and refusals, then Inform's checks: ``(symbols, n, m, b, k)``; the
+    symbols flat, narrowed for the global measures, PyInform's ``int32`` array itself for the
+    local ones (``pi_*``)."""
     xs = np.ascontiguousarray(series, np.int32)
     if xs.ndim == 0:
         raise ValueError("empty timeseries")
     elif xs.ndim > 2:
         raise ValueError("dimension greater than 2")
-    lo, hi, a = scan(xs)
+    if local:
+        lo, hi = bounds(xs)
+        a = xs.reshape(-1)
+    else:
+        lo, hi, a = scan(xs)
     b = max(2, hi + 1)
     n, m = runs(xs)
     k = ulong(k)

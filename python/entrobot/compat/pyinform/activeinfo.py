@@ -13,7 +13,7 @@ def active_info(series, k, local=False):
     >>> active_info([0, 0, 1, 1, 1, 1, 0, 0, 0], k=2)  # doctest: +ELLIPSIS
     0.30595...
     """
-    a, n, m, b, k = history_series(series, k)
+    a, n, m, b, k = history_series(series, k, local is True)
     if local is True:
         return _entrobot.pi_local_active_info(a, n, m, b, k).reshape(n, m - k)
     return _entrobot.active_info(a.reshape(n, m), k)

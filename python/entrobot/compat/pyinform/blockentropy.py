@@ -14,7 +14,7 @@ def block_entropy(series, k, local=False):
     >>> block_entropy([0, 0, 1, 1, 1, 1, 0, 0, 0], k=2)  # doctest: +ELLIPSIS
     1.81127...
     """
-    a, n, m, b, k = history_series(series, k)
+    a, n, m, b, k = history_series(series, k, local is True)
     if local is True:
         # Inform's −log2(s/N): −0.0 for a window every window equals, as PyInform.
         return _entrobot.pi_local_block_entropy(a, n, m, b, k).reshape(n, m - k + 1)

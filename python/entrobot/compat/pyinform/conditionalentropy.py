@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, common, scan
+from ._core import bounds, check_negative
 
 
 def conditional_entropy(xs, ys, local=False):
@@ -27,12 +27,11 @@ def conditional_entropy(xs, ys, local=False):
         ce = _entrobot.pi_conditional_entropy_bytes(us, vs)
         if ce is not None:
             return ce
-    lx, hx, a = scan(us)
-    ly, hy, c = scan(vs)
+    lx, hx = bounds(us)
+    ly, hy = bounds(vs)
     check_negative(lx, ly)
-    a, c = common(a, c)
     # Inform's log2(count(x) / count(x, y)) at each step (one base for the joint code), or
-    # their mean.
+    # their mean, from PyInform's int32 arrays as they are.
     b = max(2, hx + 1, hy + 1)
-    ce = _entrobot.pi_conditional_entropy(a, c, a.size, b, local is True)
+    ce = _entrobot.pi_conditional_entropy(us.reshape(-1), vs.reshape(-1), us.size, b, local is True)
     return ce.reshape(us.shape) if local is True else ce

@@ -13,7 +13,7 @@ def entropy_rate(series, k, local=False):
     >>> entropy_rate([0, 0, 1, 1, 1, 1, 0, 0, 0], k=2)  # doctest: +ELLIPSIS
     0.67926...
     """
-    a, n, m, b, k = history_series(series, k)
+    a, n, m, b, k = history_series(series, k, local is True)
     if local is True:
         return _entrobot.pi_local_entropy_rate(a, n, m, b, k).reshape(n, m - k)
     return _entrobot.entropy_rate(a.reshape(n, m), k)

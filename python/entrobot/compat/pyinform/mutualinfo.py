@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, common, scan
+from ._core import bounds, check_negative, common, scan
 
 
 def mutual_info(xs, ys, local=False):
@@ -19,12 +19,17 @@ def mutual_info(xs, ys, local=False):
     vs = np.ascontiguousarray(ys, dtype=np.int32)
     if us.shape != vs.shape:
         raise ValueError("timeseries lengths do not match")
+    if local is True:
+        lx, hx = bounds(us)  # ValueError if empty
+        ly, hy = bounds(vs)
+        check_negative(lx, ly)
+        # One base for the joint code: the values are those of Inform's bx, by.
+        b = max(2, hx + 1, hy + 1)
+        return _entrobot.pi_local_mutual_info(us.reshape(-1), vs.reshape(-1), us.size, b).reshape(
+            us.shape
+        )
     lx, hx, a = scan(us)  # ValueError if empty
     ly, hy, c = scan(vs)
     check_negative(lx, ly)
     a, c = common(a, c)
-    if local is True:
-        # One base for the joint code: the values are those of Inform's bx, by.
-        b = max(2, hx + 1, hy + 1)
-        return _entrobot.pi_local_mutual_info(a, c, a.size, b).reshape(us.shape)
     return _entrobot.mutual_info(a.reshape(1, -1), c.reshape(1, -1))

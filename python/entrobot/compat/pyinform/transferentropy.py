@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ... import _entrobot
-from ._core import check_negative, common, runs, scan, ulong
+from ._core import bounds, check_negative, common, runs, scan, ulong
 from .error import EKLONG, EKZERO, ENOINITS, ESHORTSERIES, InformError
 
 _SHAPE = "condition has a shape that's inconsistent with the source and target"
@@ -46,9 +46,17 @@ def transfer_entropy(source, target, k, condition=None, local=False):
     elif cs.ndim > 3:
         raise ValueError("condition has too great a dimension; must be 3 or less")
     # PyInform's b from the largest state of every series (numpy's ValueError if one is empty).
-    lx, hx, dst = scan(xs)
-    ly, hy, src = scan(ys)
-    lc, hc, back = scan(cs) if cs is not None else (0, 0, None)
+    # Only the plain global value goes to the native measure (narrowed symbols); the rest
+    # reads PyInform's int32 arrays as they are.
+    native = cs is None and local is not True
+    if native:
+        lx, hx, dst = scan(xs)
+        ly, hy, src = scan(ys)
+        lc, hc = 0, 0
+    else:
+        lx, hx = bounds(xs)
+        ly, hy = bounds(ys)
+        lc, hc = bounds(cs) if cs is not None else (0, 0)
     b = max(2, hx + 1, hy + 1, hc + 1)
     n, m = runs(xs)
     k = ulong(k)
@@ -63,14 +71,13 @@ def transfer_entropy(source, target, k, condition=None, local=False):
         raise InformError(EKZERO)
     check_negative(ly, lx, lc)
 
-    if cs is None:
+    if native:
         src, dst = common(src, dst)
-        if local is not True:
-            return _entrobot.transfer_entropy(src.reshape(n, m), dst.reshape(n, m), k)
-        conds = []
-    else:
-        src, dst, back = common(src, dst, back)
-        conds = list(back.reshape(_count(cs, xs), n * m))  # each background series, flat
+        return _entrobot.transfer_entropy(src.reshape(n, m), dst.reshape(n, m), k)
+    # Each background series, flat.
+    conds = [] if cs is None else list(cs.reshape(_count(cs, xs), n * m))
     # Inform's local values, or (with a condition) their mean.
-    te = _entrobot.pi_transfer_entropy(src, dst, conds, n, m, b, k, local is True)
+    te = _entrobot.pi_transfer_entropy(
+        ys.reshape(-1), xs.reshape(-1), conds, n, m, b, k, local is True
+    )
     return te.reshape(n, m - k) if local is True else te
