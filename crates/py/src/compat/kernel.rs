@@ -144,15 +144,26 @@ const _: () = assert!(DENSE_MAX <= 1 << 32); // dense codes are u32
 ///
 /// With `global`, instead the one value `Σ count · f / N` over the joint states in the order of
 /// their codes (Inform's global sums, in Inform's order when the table is dense).
+///
+/// With `guard`, `l.b` is a guess that the counting pass checks against every symbol of every
+/// variable: `None` when a symbol is outside `0..l.b` (or the table would not be dense), and
+/// the caller finds the range and calls again without `guard`. A guess that passes is the
+/// base itself when it is at most one more than the largest symbol (at least 2), so the values
+/// are those of the unguarded call, bit for bit.
 pub(super) fn local_values<S: Sym>(
     vars: &[&[S]],
     l: &Layout<'_>,
     global: bool,
+    guard: bool,
     f: impl Fn(&[f64], f64) -> f64,
-) -> PyResult<Vec<f64>> {
+) -> PyResult<Option<Vec<f64>>> {
     let too_large = || PyValueError::new_err("the joint state space is too large");
     let nd = l.digits.len() as u32;
-    let space = l.b.checked_pow(nd).ok_or_else(too_large)?;
+    let space = match l.b.checked_pow(nd) {
+        Some(space) => space,
+        None if guard => return Ok(None), // the caller's checks come first
+        None => return Err(too_large()),
+    };
     let per_run = (l.m + 1).saturating_sub(l.span);
     let total = l.n * per_run;
     let code = |r: usize, t: usize| -> u64 {
@@ -167,9 +178,20 @@ pub(super) fn local_values<S: Sym>(
     let mut counts: Vec<u32>;
     let mut ids: Vec<u32> = Vec::new();
     let mut states: Vec<u64> = Vec::new();
+    if guard && !dense {
+        return Ok(None);
+    }
     if dense {
         counts = vec![0; space as usize];
-        dense_pass(vars, l, per_run, Pass::Count(&mut counts));
+        if guard {
+            let mut seen = 0;
+            dense_pass(vars, l, per_run, Pass::Guarded(&mut counts, &mut seen));
+            if u64::from(seen) >= l.b {
+                return Ok(None);
+            }
+        } else {
+            dense_pass(vars, l, per_run, Pass::Count(&mut counts));
+        }
     } else {
         let mut index: HashMap<u64, u32> = HashMap::new();
         counts = Vec::new();
@@ -227,20 +249,24 @@ pub(super) fn local_values<S: Sym>(
             .zip(&value)
             .filter(|(c, _)| **c != 0)
             .fold(0.0, |acc, (&c, &v)| acc + f64::from(c) * v);
-        return Ok(vec![sum / big_n]);
+        return Ok(Some(vec![sum / big_n]));
     }
     if dense {
         let mut out = Vec::with_capacity(total);
         dense_pass(vars, l, per_run, Pass::Gather(&value, &mut out));
-        return Ok(out);
+        return Ok(Some(out));
     }
-    Ok(ids.iter().map(|&i| value[i as usize]).collect())
+    Ok(Some(ids.iter().map(|&i| value[i as usize]).collect()))
 }
 
 /// What a dense pass over the windows does with their joint codes.
 pub(super) enum Pass<'a> {
     /// Count them.
     Count(&'a mut [u32]),
+    /// Count them, each digit clamped to `b − 1` (a code stays in the table whatever the
+    /// symbols), and keep the largest symbol (as `u32`: a negative one is larger than any
+    /// base) of every variable, all its symbols, windows or not.
+    Guarded(&'a mut [u32], &'a mut u32),
     /// Append the value of each (indexed by code).
     Gather(&'a [f64], &'a mut Vec<f64>),
 }
@@ -251,16 +277,42 @@ const CHUNK: usize = 2048;
 /// The joint codes of the windows of run `r` starting at `t .. t + out.len()`, digit by digit
 /// (vectorised multiply-adds).
 #[inline(always)]
-fn chunk_codes<S: Sym>(vars: &[&[S]], l: &Layout<'_>, r: usize, t: usize, out: &mut [u32]) {
+fn chunk_codes<S: Sym>(
+    vars: &[&[S]],
+    l: &Layout<'_>,
+    r: usize,
+    t: usize,
+    out: &mut [u32],
+    clamp: bool,
+) {
     let b = l.b as u32;
     out.fill(0);
     for d in l.digits {
         let start = r * l.m + t + d.offset;
         let src = &vars[d.var][start..start + out.len()];
-        for (c, &x) in out.iter_mut().zip(src) {
-            *c = c.wrapping_mul(b).wrapping_add(x.code());
+        if clamp {
+            let top = b.saturating_sub(1);
+            for (c, &x) in out.iter_mut().zip(src) {
+                *c = c.wrapping_mul(b).wrapping_add(x.code().min(top));
+            }
+        } else {
+            for (c, &x) in out.iter_mut().zip(src) {
+                *c = c.wrapping_mul(b).wrapping_add(x.code());
+            }
         }
     }
+}
+
+/// The largest symbol (as `u32`) of every variable in the symbols the windows of run `r`
+/// starting at `t .. t + len` span (read again from L1, just after [`chunk_codes`]).
+#[inline(always)]
+fn chunk_top<S: Sym>(vars: &[&[S]], l: &Layout<'_>, r: usize, t: usize, len: usize) -> u32 {
+    let start = r * l.m + t;
+    let end = (start + len + l.span - 1).min((r + 1) * l.m);
+    vars.iter()
+        .map(|v| v[start..end].iter().fold(0u32, |m, &x| m.max(x.code())))
+        .max()
+        .unwrap_or(0)
 }
 
 #[inline(always)]
@@ -281,8 +333,14 @@ fn dense_pass_body<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, mut pa
         while t < per_run {
             let len = CHUNK.min(per_run - t);
             let codes = &mut buf[..len];
-            chunk_codes(vars, l, r, t, codes);
+            chunk_codes(vars, l, r, t, codes, matches!(pass, Pass::Guarded(..)));
             match &mut pass {
+                Pass::Guarded(counts, seen) => {
+                    **seen = (**seen).max(chunk_top(vars, l, r, t, len));
+                    for &c in codes.iter() {
+                        counts[c as usize] += 1;
+                    }
+                }
                 Pass::Count(counts) if copies > 1 => {
                     let (c0, rest) = spare.split_at_mut(1);
                     let (c1, c2) = rest.split_at_mut(1);

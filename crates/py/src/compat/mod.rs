@@ -20,7 +20,8 @@ use pyo3::prelude::*;
 mod kernel;
 
 use kernel::{
-    Digit, Layout, Pass, byte_counts, byte_pair_counts, dense_pass, local_values, narrow, range,
+    Digit, Layout, Pass, Sym, byte_counts, byte_pair_counts, dense_pass, local_values, narrow,
+    range,
 };
 
 /// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
@@ -77,7 +78,8 @@ fn locals<'py>(
     l: &Layout<'_>,
     f: impl Fn(&[f64], f64) -> f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    Ok(PyArray1::from_vec(py, values(arrays, l, false, f)?))
+    let v = values(arrays, l, false, false, f)?.ok_or_else(unguarded)?;
+    Ok(PyArray1::from_vec(py, v))
 }
 
 /// The local values as a numpy array, or (`local = false`) their mean as a float.
@@ -88,7 +90,12 @@ fn local_or_global<'py>(
     local: bool,
     f: impl Fn(&[f64], f64) -> f64,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let v = values(arrays, l, !local, f)?;
+    let v = values(arrays, l, !local, false, f)?.ok_or_else(unguarded)?;
+    wrap(py, v, local)
+}
+
+/// The local values as a numpy array, or their mean (`local = false`) as a float.
+fn wrap(py: Python<'_>, v: Vec<f64>, local: bool) -> PyResult<Bound<'_, PyAny>> {
     Ok(if local {
         PyArray1::from_vec(py, v).into_any()
     } else {
@@ -96,15 +103,54 @@ fn local_or_global<'py>(
     })
 }
 
+/// An unguarded [`local_values`] gives values (this is never called).
+fn unguarded() -> PyErr {
+    PyValueError::new_err("no local values without a guessed base")
+}
+
+/// Symbols of each variable from which [`values`] guesses the base.
+const GUESS_PREFIX: usize = 1 << 16;
+
 /// [`local_values`] over PyInform's `int32` arrays (flat, `n · m` symbols each, every state
 /// in `0..b`: the caller has checked).
+///
+/// With `guess`, unchecked arrays and no `l.b`: the base is guessed as PyInform's from the
+/// first [`GUESS_PREFIX`] symbols of every variable and checked against all of them while the
+/// windows are counted (`local_values`' `guard`); `None` when the guess fails (a larger or a
+/// negative state later on), and the caller checks and calls again with the base.
 fn values<'py>(
     arrays: &[Bound<'py, PyAny>],
     l: &Layout<'_>,
     global: bool,
+    guess: bool,
     f: impl Fn(&[f64], f64) -> f64,
-) -> PyResult<Vec<f64>> {
-    with_slices!(arrays, Some(l.n * l.m), |s| local_values(&s, l, global, &f))
+) -> PyResult<Option<Vec<f64>>> {
+    with_slices!(arrays, Some(l.n * l.m), |s| {
+        if !guess {
+            return local_values(&s, l, global, false, &f);
+        }
+        let top = s
+            .iter()
+            .map(|v| {
+                v[..v.len().min(GUESS_PREFIX)]
+                    .iter()
+                    .fold(0u32, |m, &x| m.max(x.code()))
+            })
+            .max()
+            .unwrap_or(0);
+        if top > i32::MAX as u32 {
+            return Ok(None); // a negative state: the caller's checks say so
+        }
+        let guessed = Layout {
+            b: (u64::from(top) + 1).max(2),
+            n: l.n,
+            m: l.m,
+            span: l.span,
+            digits: l.digits,
+            groups: l.groups,
+        };
+        local_values(&s, &guessed, global, true, &f)
+    })
 }
 
 /// Arrays of one dtype, borrowed from Python.
@@ -306,6 +352,10 @@ fn pi_conditional_entropy<'py>(
 /// the count of (history, next, source), `v` of the history (background and target), `t` of
 /// (history, source), `u` of (history, next). With `local = False`, Inform's global value
 /// `Σ s·log2((s·v)/(t·u)) / N` instead (a float).
+///
+/// `b = 0`: the arrays are unchecked; the base is guessed and checked as they are counted (one
+/// pass over them instead of two), `None` when that fails (a state outside the guess, a
+/// negative one, or a table too large to be dense): the caller then checks and calls again.
 #[pyfunction]
 #[allow(clippy::too_many_arguments)]
 fn pi_transfer_entropy<'py>(
@@ -318,7 +368,7 @@ fn pi_transfer_entropy<'py>(
     b: u64,
     k: usize,
     local: bool,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Option<Bound<'py, PyAny>>> {
     if k == 0 {
         return Err(PyValueError::new_err(
             "k = 0: the history must be at least 1",
@@ -351,9 +401,10 @@ fn pi_transfer_entropy<'py>(
     };
     let mut arrays = vec![source, target];
     arrays.extend(background);
-    local_or_global(py, &arrays, &l, local, |c, _| {
+    let v = values(&arrays, &l, !local, b == 0, |c, _| {
         ((c[0] * c[1]) / (c[2] * c[3])).log2()
-    })
+    })?;
+    v.map(|v| wrap(py, v, local)).transpose()
 }
 
 /// Inform's relative entropy of the state distributions of two `int32` series (every state in

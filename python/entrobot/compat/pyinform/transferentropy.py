@@ -45,22 +45,44 @@ def transfer_entropy(source, target, k, condition=None, local=False):
         raise ValueError(_SHAPE)
     elif cs.ndim > 3:
         raise ValueError("condition has too great a dimension; must be 3 or less")
-    # PyInform's b from the largest state of every series (numpy's ValueError if one is empty).
-    # Only the plain global value goes to the native measure (narrowed symbols); the rest
-    # reads PyInform's int32 arrays as they are.
-    native = cs is None and local is not True
-    if native:
+    if cs is None and local is not True:
+        # PyInform's b from the largest state of every series (numpy's ValueError if one is
+        # empty), then the narrowed symbols to the native measure.
         lx, hx, dst = scan(xs)
         ly, hy, src = scan(ys)
-        lc, hc = 0, 0
-    else:
+        n, m = runs(xs)
+        k = ulong(k)
+        _check(n, m, k)
+        check_negative(ly, lx)
+        src, dst = common(src, dst)
+        return _entrobot.transfer_entropy(src.reshape(n, m), dst.reshape(n, m), k)
+    # The rest reads PyInform's int32 arrays as they are: numpy's ValueError for an empty one,
+    # Inform's checks of the shapes, then one pass that counts the windows with PyInform's b
+    # guessed and checked on the way (b = 0); only when the guess fails, the states' range
+    # first (ENEGSTATE) and a second pass with the base.
+    for a in (xs, ys) if cs is None else (xs, ys, cs):
+        if a.size == 0:
+            np.amax(a)
+    n, m = runs(xs)
+    k = ulong(k)
+    _check(n, m, k)
+    flat = (ys.reshape(-1), xs.reshape(-1))
+    conds = [] if cs is None else list(cs.reshape(_count(cs, xs), n * m))  # each series, flat
+    te = _entrobot.pi_transfer_entropy(*flat, conds, n, m, 0, k, local is True)
+    if te is None:
         lx, hx = bounds(xs)
         ly, hy = bounds(ys)
         lc, hc = bounds(cs) if cs is not None else (0, 0)
-    b = max(2, hx + 1, hy + 1, hc + 1)
-    n, m = runs(xs)
-    k = ulong(k)
-    # Inform's checks, in its order (the base covers every state, so EBADSTATE cannot occur).
+        check_negative(ly, lx, lc)
+        b = max(2, hx + 1, hy + 1, hc + 1)
+        te = _entrobot.pi_transfer_entropy(*flat, conds, n, m, b, k, local is True)
+    # Inform's local values, or (with a condition) their mean.
+    return te.reshape(n, m - k) if local is True else te
+
+
+def _check(n, m, k):
+    """Inform's checks of the shapes, in its order (the base covers every state, so EBADSTATE
+    cannot occur; ENEGSTATE comes after these)."""
     if n < 1:
         raise InformError(ENOINITS)
     if m < 2:
@@ -69,15 +91,3 @@ def transfer_entropy(source, target, k, condition=None, local=False):
         raise InformError(EKLONG)
     if k == 0:
         raise InformError(EKZERO)
-    check_negative(ly, lx, lc)
-
-    if native:
-        src, dst = common(src, dst)
-        return _entrobot.transfer_entropy(src.reshape(n, m), dst.reshape(n, m), k)
-    # Each background series, flat.
-    conds = [] if cs is None else list(cs.reshape(_count(cs, xs), n * m))
-    # Inform's local values, or (with a condition) their mean.
-    te = _entrobot.pi_transfer_entropy(
-        ys.reshape(-1), xs.reshape(-1), conds, n, m, b, k, local is True
-    )
-    return te.reshape(n, m - k) if local is True else te
