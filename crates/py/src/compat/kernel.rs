@@ -47,6 +47,46 @@ pub(super) fn narrow(s: &[i32]) -> (Vec<u8>, i32, i32) {
     narrow_body(s)
 }
 
+/// `(min, max)` of `s` (`(i32::MAX, i32::MIN)` when empty), reading it once without a copy
+/// (the plain loop: the compiler's vector min/max reductions).
+#[inline(always)]
+fn range_body(s: &[i32]) -> (i32, i32) {
+    let (mut lo, mut hi) = (i32::MAX, i32::MIN);
+    for &x in s {
+        lo = lo.min(x);
+        hi = hi.max(x);
+    }
+    (lo, hi)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn range_avx2(s: &[i32]) -> (i32, i32) {
+    range_body(s)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn range_avx512(s: &[i32]) -> (i32, i32) {
+    range_body(s)
+}
+
+/// The smallest and largest value of `s`, vectorised where the CPU allows.
+pub(super) fn range(s: &[i32]) -> (i32, i32) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the running CPU supports AVX-512 F, checked just above.
+            return unsafe { range_avx512(s) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the running CPU supports AVX2, checked just above.
+            return unsafe { range_avx2(s) };
+        }
+    }
+    range_body(s)
+}
+
 /// A symbol as a digit of a joint code.
 pub(super) trait Sym: Copy {
     fn code(self) -> u32;
@@ -104,15 +144,26 @@ const _: () = assert!(DENSE_MAX <= 1 << 32); // dense codes are u32
 ///
 /// With `global`, instead the one value `Σ count · f / N` over the joint states in the order of
 /// their codes (Inform's global sums, in Inform's order when the table is dense).
+///
+/// With `guard`, `l.b` is a guess that the counting pass checks against every symbol of every
+/// variable: `None` when a symbol is outside `0..l.b` (or the table would not be dense), and
+/// the caller finds the range and calls again without `guard`. A guess that passes is the
+/// base itself when it is at most one more than the largest symbol (at least 2), so the values
+/// are those of the unguarded call, bit for bit.
 pub(super) fn local_values<S: Sym>(
     vars: &[&[S]],
     l: &Layout<'_>,
     global: bool,
+    guard: bool,
     f: impl Fn(&[f64], f64) -> f64,
-) -> PyResult<Vec<f64>> {
+) -> PyResult<Option<Vec<f64>>> {
     let too_large = || PyValueError::new_err("the joint state space is too large");
     let nd = l.digits.len() as u32;
-    let space = l.b.checked_pow(nd).ok_or_else(too_large)?;
+    let space = match l.b.checked_pow(nd) {
+        Some(space) => space,
+        None if guard => return Ok(None), // the caller's checks come first
+        None => return Err(too_large()),
+    };
     let per_run = (l.m + 1).saturating_sub(l.span);
     let total = l.n * per_run;
     let code = |r: usize, t: usize| -> u64 {
@@ -127,9 +178,20 @@ pub(super) fn local_values<S: Sym>(
     let mut counts: Vec<u32>;
     let mut ids: Vec<u32> = Vec::new();
     let mut states: Vec<u64> = Vec::new();
+    if guard && !dense {
+        return Ok(None);
+    }
     if dense {
         counts = vec![0; space as usize];
-        dense_pass(vars, l, per_run, Pass::Count(&mut counts));
+        if guard {
+            let mut seen = 0;
+            dense_pass(vars, l, per_run, Pass::Guarded(&mut counts, &mut seen));
+            if u64::from(seen) >= l.b {
+                return Ok(None);
+            }
+        } else {
+            dense_pass(vars, l, per_run, Pass::Count(&mut counts));
+        }
     } else {
         let mut index: HashMap<u64, u32> = HashMap::new();
         counts = Vec::new();
@@ -187,20 +249,24 @@ pub(super) fn local_values<S: Sym>(
             .zip(&value)
             .filter(|(c, _)| **c != 0)
             .fold(0.0, |acc, (&c, &v)| acc + f64::from(c) * v);
-        return Ok(vec![sum / big_n]);
+        return Ok(Some(vec![sum / big_n]));
     }
     if dense {
         let mut out = Vec::with_capacity(total);
         dense_pass(vars, l, per_run, Pass::Gather(&value, &mut out));
-        return Ok(out);
+        return Ok(Some(out));
     }
-    Ok(ids.iter().map(|&i| value[i as usize]).collect())
+    Ok(Some(ids.iter().map(|&i| value[i as usize]).collect()))
 }
 
 /// What a dense pass over the windows does with their joint codes.
 pub(super) enum Pass<'a> {
     /// Count them.
     Count(&'a mut [u32]),
+    /// Count them, each digit clamped to `b − 1` (a code stays in the table whatever the
+    /// symbols), and keep the largest symbol (as `u32`: a negative one is larger than any
+    /// base) of every variable, all its symbols, windows or not.
+    Guarded(&'a mut [u32], &'a mut u32),
     /// Append the value of each (indexed by code).
     Gather(&'a [f64], &'a mut Vec<f64>),
 }
@@ -211,16 +277,42 @@ const CHUNK: usize = 2048;
 /// The joint codes of the windows of run `r` starting at `t .. t + out.len()`, digit by digit
 /// (vectorised multiply-adds).
 #[inline(always)]
-fn chunk_codes<S: Sym>(vars: &[&[S]], l: &Layout<'_>, r: usize, t: usize, out: &mut [u32]) {
+fn chunk_codes<S: Sym>(
+    vars: &[&[S]],
+    l: &Layout<'_>,
+    r: usize,
+    t: usize,
+    out: &mut [u32],
+    clamp: bool,
+) {
     let b = l.b as u32;
     out.fill(0);
     for d in l.digits {
         let start = r * l.m + t + d.offset;
         let src = &vars[d.var][start..start + out.len()];
-        for (c, &x) in out.iter_mut().zip(src) {
-            *c = c.wrapping_mul(b).wrapping_add(x.code());
+        if clamp {
+            let top = b.saturating_sub(1);
+            for (c, &x) in out.iter_mut().zip(src) {
+                *c = c.wrapping_mul(b).wrapping_add(x.code().min(top));
+            }
+        } else {
+            for (c, &x) in out.iter_mut().zip(src) {
+                *c = c.wrapping_mul(b).wrapping_add(x.code());
+            }
         }
     }
+}
+
+/// The largest symbol (as `u32`) of every variable in the symbols the windows of run `r`
+/// starting at `t .. t + len` span (read again from L1, just after [`chunk_codes`]).
+#[inline(always)]
+fn chunk_top<S: Sym>(vars: &[&[S]], l: &Layout<'_>, r: usize, t: usize, len: usize) -> u32 {
+    let start = r * l.m + t;
+    let end = (start + len + l.span - 1).min((r + 1) * l.m);
+    vars.iter()
+        .map(|v| v[start..end].iter().fold(0u32, |m, &x| m.max(x.code())))
+        .max()
+        .unwrap_or(0)
 }
 
 #[inline(always)]
@@ -241,8 +333,14 @@ fn dense_pass_body<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, mut pa
         while t < per_run {
             let len = CHUNK.min(per_run - t);
             let codes = &mut buf[..len];
-            chunk_codes(vars, l, r, t, codes);
+            chunk_codes(vars, l, r, t, codes, matches!(pass, Pass::Guarded(..)));
             match &mut pass {
+                Pass::Guarded(counts, seen) => {
+                    **seen = (**seen).max(chunk_top(vars, l, r, t, len));
+                    for &c in codes.iter() {
+                        counts[c as usize] += 1;
+                    }
+                }
                 Pass::Count(counts) if copies > 1 => {
                     let (c0, rest) = spare.split_at_mut(1);
                     let (c1, c2) = rest.split_at_mut(1);
@@ -294,33 +392,75 @@ pub(super) fn dense_pass<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, 
     dense_pass_body(vars, l, per_run, pass)
 }
 
+/// Symbols per chunk of [`byte_counts`]: the chunk stays in L1 between its passes.
+const COUNT_CHUNK: usize = 4096;
+
+/// The counts of the states `0..G` of a chunk whose states are all below `G`, in one pass of
+/// vector compares (`G` counters in registers, no table).
+#[inline(always)]
+fn small_counts<const G: usize>(chunk: &[i32], total: &mut [u64]) {
+    let mut c = [0u32; G];
+    for &v in chunk {
+        for (s, c) in c.iter_mut().enumerate() {
+            *c += u32::from(v as u32 == s as u32);
+        }
+    }
+    for (t, &c) in total.iter_mut().zip(&c) {
+        *t += u64::from(c);
+    }
+}
+
 /// Counts of the states `0..=255` of `s` (indexed by state), or `None` if a state is outside
-/// that range (negative or larger): one pass, no copy, four interleaved tables.
+/// that range (negative or larger): one pass, no copy. Chunk by chunk: the largest state
+/// (as `u32`: a negative one is larger than 255); below 8, the counts by vector compares,
+/// else four interleaved tables.
 #[inline(always)]
 fn byte_counts_body(s: &[i32]) -> Option<Vec<u64>> {
-    let mut total = vec![0u64; 257];
-    for big in s.chunks(1 << 30) {
-        let mut t = [[0u32; 257]; 4];
-        let quads = big.chunks_exact(4);
-        let tail = quads.remainder();
-        for q in quads {
-            for j in 0..4 {
-                t[j][(q[j] as u32).min(256) as usize] += 1;
-            }
-        }
-        for &v in tail {
-            t[0][(v as u32).min(256) as usize] += 1;
-        }
-        for row in &t {
-            for (o, &c) in total.iter_mut().zip(row.iter()) {
-                *o += u64::from(c);
+    let mut total = vec![0u64; 256];
+    let mut t = [[0u32; 256]; 4];
+    let mut in_tables = 0usize;
+    for chunk in s.chunks(COUNT_CHUNK) {
+        let hi = chunk.iter().fold(0u32, |m, &v| m.max(v as u32));
+        match hi {
+            0 => total[0] += chunk.len() as u64,
+            1 => small_counts::<2>(chunk, &mut total),
+            2 => small_counts::<3>(chunk, &mut total),
+            3 => small_counts::<4>(chunk, &mut total),
+            4 => small_counts::<5>(chunk, &mut total),
+            5 => small_counts::<6>(chunk, &mut total),
+            6 => small_counts::<7>(chunk, &mut total),
+            7 => small_counts::<8>(chunk, &mut total),
+            256.. => return None,
+            _ => {
+                let quads = chunk.chunks_exact(4);
+                let tail = quads.remainder();
+                for q in quads {
+                    for j in 0..4 {
+                        t[j][q[j] as usize] += 1;
+                    }
+                }
+                for &v in tail {
+                    t[0][v as usize] += 1;
+                }
+                in_tables += chunk.len();
+                // The u32 tables never hold more than 2^30 + one chunk.
+                if in_tables > 1 << 30 {
+                    for row in &mut t {
+                        for (o, c) in total.iter_mut().zip(row.iter_mut()) {
+                            *o += u64::from(*c);
+                            *c = 0;
+                        }
+                    }
+                    in_tables = 0;
+                }
             }
         }
     }
-    if total[256] != 0 {
-        return None;
+    for row in &t {
+        for (o, &c) in total.iter_mut().zip(row.iter()) {
+            *o += u64::from(c);
+        }
     }
-    total.truncate(256);
     Some(total)
 }
 
@@ -330,12 +470,26 @@ fn byte_counts_avx2(s: &[i32]) -> Option<Vec<u64>> {
     byte_counts_body(s)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw")]
+fn byte_counts_avx512(s: &[i32]) -> Option<Vec<u64>> {
+    byte_counts_body(s)
+}
+
 /// [`byte_counts_body`], vectorised where the CPU allows.
 pub(super) fn byte_counts(s: &[i32]) -> Option<Vec<u64>> {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the running CPU supports AVX2, checked just above.
-        return unsafe { byte_counts_avx2(s) };
+    {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::arch::is_x86_feature_detected!("avx512bw")
+        {
+            // SAFETY: the running CPU supports AVX-512 F and BW, checked just above.
+            return unsafe { byte_counts_avx512(s) };
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the running CPU supports AVX2, checked just above.
+            return unsafe { byte_counts_avx2(s) };
+        }
     }
     byte_counts_body(s)
 }
