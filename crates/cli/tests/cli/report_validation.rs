@@ -1,8 +1,9 @@
 //! `report DIR` and `replay DIR` check a reproduction's files with the rules that wrote
 //! them (issue 13, item 11): a fresh `reproduce` result damaged one way at a time — a
 //! configuration `--config` would refuse, a `state_name` that contradicts `state`, a `t`
-//! that jumps, a `learning.csv` longer or shorter than the sum of `policies.csv`'s `T`, files
-//! whose policies, runs or counts disagree — is refused with exit 2, one line naming the file,
+//! that jumps, a `learning.csv` longer or shorter than the sum of `policies.csv`'s `T`, a
+//! recorded run shorter than `evaluation.moves`, files whose policies, specs, runs or counts
+//! disagree — is refused with exit 2, one line naming the file,
 //! the line and the column, and nothing written.
 
 use std::path::{Path, PathBuf};
@@ -197,6 +198,24 @@ fn a_learning_csv_whose_length_is_not_the_sum_of_t_is_refused() {
 }
 
 #[test]
+fn a_recorded_run_shorter_than_evaluation_moves_is_refused() {
+    // The last move of policy 1's run (line 201) removed: policy 2's run starts on line 201.
+    report_refuses(
+        "trajectories.csv",
+        |t| {
+            let mut lines: Vec<&str> = t.lines().collect();
+            lines.remove(200);
+            lines.join("\n") + "\n"
+        },
+        &[
+            "trajectories.csv: line 201: ",
+            "policy 1's run ends after 199 moves",
+            "evaluation.moves is 200",
+        ],
+    );
+}
+
+#[test]
 fn a_move_under_the_wrong_policy_is_refused() {
     report_refuses(
         "learning.csv",
@@ -235,6 +254,15 @@ fn summary_rows_that_disagree_with_policies_or_runs_are_refused() {
         "summary.csv",
         |t| line(t, 2, |l| field(l, 3, "5")),
         &["summary.csv: line 2: ", "column `runs`: 5"],
+    );
+    // The spec is the policy of policies.csv's row.
+    report_refuses(
+        "summary.csv",
+        |t| line(t, 3, |l| l.replacen(",0=F", ",0=L", 1)),
+        &[
+            "summary.csv: line 3: ",
+            "column `spec`: `0=L` is not policy 2",
+        ],
     );
     // A policy's first run in runs.csv is the summary's `_first` value.
     report_refuses(

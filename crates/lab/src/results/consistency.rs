@@ -4,6 +4,8 @@
 
 use std::path::Path;
 
+use entrobot_sim::{Policy, SensorState};
+
 use super::reproduce::{FindingsFile, PolicyRow, ReproduceManifest, RunRow, SummaryRow};
 use super::table::{ReadError, ReadProblem, Table, read_text};
 
@@ -64,6 +66,22 @@ pub(super) fn check_summary(
         }
         if s.moves != p.moves {
             return Err(differs("T", s.moves, p.moves, "policies.csv"));
+        }
+        // The spec is the policy of policies.csv's row, in its `STATE=ACTION` form.
+        let same = Policy::parse_robot(&s.spec).is_ok_and(|q| {
+            SensorState::all()
+                .zip(&p.actions)
+                .all(|(st, a)| q.robot_label(st) == a)
+        });
+        if !same {
+            return Err(inconsistent(
+                path,
+                line,
+                format!(
+                    "column `spec`: `{}` is not policy {} of policies.csv",
+                    s.spec, p.number
+                ),
+            ));
         }
         if s.runs != runs {
             return Err(differs(

@@ -66,7 +66,11 @@ impl ReproduceDir {
         let moves = stream_learning(&dir.join(LEARNING), &policies, |m| {
             state_counts[m.state as usize] += 1;
         })?;
-        let trajectories = read_trajectories(&dir.join(TRAJECTORIES), &policies)?;
+        let trajectories = read_trajectories(
+            &dir.join(TRAJECTORIES),
+            &policies,
+            manifest.config.evaluation.moves,
+        )?;
         let summary = read_summary(&dir.join(SUMMARY))?;
         check_summary(&dir.join(SUMMARY), &summary, &policies, &manifest)?;
         check_runs(&dir.join(RUNS), &summary)?;

@@ -178,22 +178,45 @@ pub(super) fn stream_learning(
     Ok(n)
 }
 
+/// The run of policy `p` ended (at `line`, or at the end of the file) after `n` moves where
+/// every run has `moves`.
+fn short_run(path: &Path, line: u64, p: u32, n: usize, moves: u64) -> ReadError {
+    ReadError::new(
+        path,
+        Some(line),
+        ReadProblem::Inconsistent(format!(
+            "policy {p}'s run ends after {n} moves where the manifest's evaluation.moves is {moves}"
+        )),
+    )
+}
+
 /// `trajectories.csv`: the first evaluation run of each policy of `policies`, in policy
-/// order, each once, its `t` running 0, 1, 2, ….
+/// order, each once, its `t` running 0, 1, 2, … to `moves − 1` (`evaluation.moves`).
 pub(super) fn read_trajectories(
     path: &Path,
     policies: &[PolicyRow],
+    moves: u64,
 ) -> Result<Vec<(u32, Vec<Move>)>, ReadError> {
     let mut rows = Table::stream(path)?;
     let cols = MoveColumns::of(&rows.table, false)?;
     let mut out: Vec<(u32, Vec<Move>)> = Vec::new();
+    let mut last_line = 1u64;
     while let Some((line, t, rec)) = rows.next()? {
+        last_line = line;
         let m = cols.parse(t, line, rec)?;
         if !policies.iter().any(|p| p.number == m.policy) {
             return Err(t.err(line, ReadProblem::UnknownPolicy(m.policy)));
         }
         match out.last_mut() {
             Some((p, v)) if *p == m.policy => {
+                if v.len() as u64 >= moves {
+                    return Err(t.err(
+                        line,
+                        ReadProblem::Inconsistent(format!(
+                            "policy {p}'s run has more than the manifest's evaluation.moves ({moves})"
+                        )),
+                    ));
+                }
                 if m.t != v.len() as u64 {
                     return Err(t.err(
                         line,
@@ -207,6 +230,11 @@ pub(super) fn read_trajectories(
                 v.push(m)
             }
             last => {
+                if let Some((p, v)) = &last
+                    && (v.len() as u64) < moves
+                {
+                    return Err(short_run(path, line, *p, v.len(), moves));
+                }
                 if let Some((p, _)) = last
                     && m.policy <= *p
                 {
@@ -230,6 +258,11 @@ pub(super) fn read_trajectories(
                 out.push((m.policy, vec![m]))
             }
         }
+    }
+    if let Some((p, v)) = out.last()
+        && (v.len() as u64) < moves
+    {
+        return Err(short_run(path, last_line + 1, *p, v.len(), moves));
     }
     let found: Vec<u32> = out.iter().map(|(p, _)| *p).collect();
     let expected: Vec<u32> = policies.iter().map(|p| p.number).collect();
