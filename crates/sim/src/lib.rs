@@ -52,11 +52,14 @@ pub use env::{Environment, Step};
 pub use learn::{
     AnyLearner, DEFAULT_EPSILON, DEFAULT_GAMMA, DEFAULT_TD_ALPHA, ExplorationKind, Explorer,
     Learner, LearnerKind, LearnerParams, LearningParams, LearningStep, LearningTrial,
-    MonteCarloLearner, PaperLearner, PolicyHistory, PolicyRecord, Returns, TdLearner, TdTarget,
-    UpdateRule, ValueEstimate, Visits, drive_learning_trial, greedy_of, run_learning_trial,
+    MAX_INITIAL_VALUE, MonteCarloLearner, PaperLearner, PolicyHistory, PolicyRecord, Returns,
+    TdLearner, TdTarget, UpdateRule, ValueEstimate, Visits, drive_learning_trial, greedy_of,
+    run_learning_trial,
 };
 pub use policy::{ParsePolicyError, Policy};
 pub use robot::{Action, SensorState};
 pub use rollout::{RolloutStep, rollout};
 pub use seeding::{Stream, StreamKind, StreamPath, stream, stream_seed};
-pub use world::{ForwardStop, ParamError, Pose, RobotWorld, WorldParams, wrap_angle};
+pub use world::{
+    ForwardStop, MAX_COUNT, MAX_LENGTH, ParamError, Pose, RobotWorld, WorldParams, wrap_angle,
+};

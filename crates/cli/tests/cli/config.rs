@@ -131,3 +131,151 @@ fn a_sweep_point_names_itself_and_the_base_file_its_keys() {
     assert!(e.contains("base.toml: world.forward_noise_max = -2"), "{e}");
     assert!(!dir.path().join("o").exists());
 }
+
+/// Every numeric key has a range that keeps rewards, measures and outputs finite: a value
+/// outside is refused with the key, the value and the range; `entrobot config` prints it.
+#[test]
+fn every_numeric_key_has_a_range_that_keeps_results_finite() {
+    let dir = tempfile::tempdir().unwrap();
+    for (text, needle) in [
+        // Validated, then read back as `inf` from its own summary.csv (issue 13, item 9).
+        (
+            "[world]\nforward_noise_max = 1e308\n",
+            "c.toml: world.forward_noise_max = 1e308: must lie in [0, 1e6] cm",
+        ),
+        (
+            "[world]\narena_width = 1e300\narena_height = 1e300\n",
+            "c.toml: world.arena_width = 1e300: must lie in (0, 1e6] cm",
+        ),
+        (
+            "[world]\nmax_forward = 2e6\n",
+            "c.toml: world.max_forward = 2000000: must lie in (0, 1e6] cm",
+        ),
+        (
+            "[world]\nedge_margin = 1e7\n",
+            "c.toml: world.edge_margin = 10000000: must lie in [0, 1e6] cm",
+        ),
+        (
+            "[learner]\nkind = \"q-learning\"\ninitial_value = 1e300\n",
+            "c.toml: learner.initial_value = 1e300: must lie in [-1e12, 1e12]",
+        ),
+        (
+            "[learning]\nmoves = 9007199254740993\n",
+            "c.toml: learning.moves = 9007199254740993: must lie in [1, 2^53",
+        ),
+        (
+            "[learning]\nepisode_length = 9007199254740993\n",
+            "c.toml: learning.episode_length = 9007199254740993: must lie in [1, 2^53",
+        ),
+        (
+            "[evaluation]\nmoves = 9007199254740993\n",
+            "c.toml: evaluation.moves = 9007199254740993: must lie in [1, 2^53",
+        ),
+        (
+            "[evaluation]\nruns = 4294967296\nmoves = 4294967296\n",
+            "c.toml: evaluation.runs = 4294967296: with evaluation.moves = 4294967296: runs × moves must be at most 2^53",
+        ),
+        // An integer no TOML table holds: the line and the key are named.
+        (
+            "[learning]\nmoves = 18446744073709551615\n",
+            "c.toml:2: learning.moves: ",
+        ),
+    ] {
+        std::fs::write(dir.path().join("c.toml"), text).unwrap();
+        let e = refused_in(dir.path(), &["config", "--config", "c.toml"]);
+        assert!(e.starts_with(&format!("error: {needle}")), "{text}: {e}");
+        assert_eq!(e.trim_end().lines().count(), 1, "{e}");
+    }
+    // The ends of the ranges are valid, and today's valid values stay valid.
+    std::fs::write(
+        dir.path().join("edge.toml"),
+        "[world]\narena_width = 1e6\narena_height = 1e6\nmax_forward = 1e6\nedge_margin = 1e6\nforward_noise_max = 1e6\nturn_noise_max = 0.24\n[learning]\nmoves = 9007199254740992\n",
+    )
+    .unwrap();
+    let text = crate::ok(&[
+        "config",
+        "--config",
+        dir.path().join("edge.toml").to_str().unwrap(),
+    ]);
+    assert!(text.contains("moves = 9007199254740992"), "{text}");
+    // `entrobot config` prints each numeric key's range in its comment.
+    let text = crate::ok(&["config"]);
+    assert!(text.contains("# Master seed: decides every random stream (SPEC §8). Range: 0 to 2^63 − 1.\nseed = 1\n"), "{text}");
+    for (key, range) in [
+        ("arena_width", "(0, 1e6]"),
+        ("arena_height", "(0, 1e6]"),
+        ("robot_width", "(0, smaller arena side)"),
+        ("max_forward", "(0, 1e6]"),
+        ("edge_margin", "[0, 1e6]"),
+        ("forward_noise_max", "[0, 1e6]"),
+        ("turn_noise_max", "[0, π/2]"),
+        ("sensor_inset", "[0, robot_width/2)"),
+        ("start_x", "0 to the arena side"),
+        ("start_y", "0 to the arena side"),
+        ("start_heading", "any finite number"),
+        ("moves", "[1, 2^53]"),
+        ("episode_length", "[1, 2^53]"),
+        ("runs", "[1, 2^53]"),
+        ("epsilon", "[0, 1]"),
+        ("epsilon_decay", "(0, 1]"),
+    ] {
+        assert!(
+            text.lines().any(
+                |l| l.trim_start_matches("# ").starts_with(&format!("{key} ="))
+                    && l.contains(range)
+            ),
+            "{key}: {range} not in\n{text}"
+        );
+    }
+    for kind in ["monte-carlo", "q-learning"] {
+        let text = crate::ok(&["config", "--learner", kind]);
+        for (key, range) in [
+            ("alpha", "(0, 1]"),
+            ("gamma", "[0, 1]"),
+            ("initial_value", "[-1e12, 1e12]"),
+        ] {
+            assert!(
+                text.lines().any(
+                    |l| l.trim_start_matches("# ").starts_with(&format!("{key} ="))
+                        && l.contains(range)
+                ),
+                "{kind} {key}: {range} not in\n{text}"
+            );
+        }
+    }
+}
+
+/// The shipped examples and every sweep in them stay valid under the ranges.
+#[test]
+fn the_shipped_examples_stay_valid() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    let dir = tempfile::tempdir().unwrap();
+    // Short trials under each plan (which keep their own keys).
+    let tiny = dir.path().join("tiny.toml");
+    std::fs::write(&tiny, "[learning]\nmoves = 30\n").unwrap();
+    let mut n = 0;
+    for entry in std::fs::read_dir(&root).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        n += 1;
+        if text.contains("[grid]") || text.contains("[[points]]") {
+            // Planning checks every point; a refused point fails here, before any trial.
+            let out = entrobot()
+                .current_dir(dir.path())
+                .args(["sweep", path.to_str().unwrap(), "--trials", "1", "--out"])
+                .arg(dir.path().join(format!("s{n}")))
+                .args(["--config"])
+                .arg(&tiny)
+                .output()
+                .unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(out.status.success(), "{}: {err}", path.display());
+        } else {
+            crate::ok(&["config", "--config", path.to_str().unwrap()]);
+        }
+    }
+    assert!(n >= 3, "{n} examples");
+}

@@ -17,7 +17,8 @@ pub(crate) use sources::leaves;
 pub use sources::{Origin, Sources, Validated};
 pub use template::learner_section;
 
-use entrobot_sim::{LearnerParams, LearningParams, ParamError, WorldParams};
+use entrobot_sim::learn::count;
+use entrobot_sim::{LearnerParams, LearningParams, MAX_COUNT, ParamError, WorldParams};
 use serde::{Deserialize, Serialize};
 
 /// Which policies of a learning trial are evaluated.
@@ -148,11 +149,17 @@ fn check(config: &ExperimentConfig) -> Result<(), ParamError> {
     config.world.validate()?;
     config.learning.validate()?;
     config.learner.validate()?;
-    if config.evaluation.runs == 0 {
-        return Err(ParamError::new("evaluation.runs", 0, "must be at least 1"));
-    }
-    if config.evaluation.moves == 0 {
-        return Err(ParamError::new("evaluation.moves", 0, "must be at least 1"));
+    let runs = count("evaluation.runs", config.evaluation.runs)?;
+    let moves = count("evaluation.moves", config.evaluation.moves)?;
+    // A policy's state counts pool every move of its runs: their sum stays exact.
+    if runs.checked_mul(moves).is_none_or(|n| n > MAX_COUNT) {
+        return Err(ParamError::new(
+            "evaluation.runs",
+            runs,
+            format!(
+                "with evaluation.moves = {moves}: runs × moves must be at most 2^53 = {MAX_COUNT} (a policy's pooled counts stay exact)"
+            ),
+        ));
     }
     Ok(())
 }

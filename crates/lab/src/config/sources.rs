@@ -120,14 +120,23 @@ impl Sources {
     /// Adds TOML `text` as a layer; its errors give line numbers.
     pub fn text(&mut self, text: &str, origin: Origin) -> Result<&mut Sources, ConfigError> {
         check_text(text, &origin)?;
-        let table: Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| ConfigError::Parse {
+        let table: Table = text.parse().map_err(|e: toml::de::Error| {
+            // Such as an integer above 2^63 − 1, which a key's type accepts but a TOML
+            // table cannot hold: name the line and its key.
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            let key = line
+                .and_then(|l| key_on_line(text, l))
+                .map(|k| format!("{k}: "))
+                .unwrap_or_default();
+            ConfigError::Parse {
                 origin: origin.to_string(),
-                line: None,
-                key: String::new(),
+                line,
+                key,
                 message: one_line(e.message()),
-            })?;
+            }
+        })?;
         self.merge(&table, &origin)
     }
 
@@ -333,6 +342,23 @@ pub(crate) fn leaves(table: &Table) -> Vec<(String, Value)> {
     let mut out = Vec::new();
     walk("", table, &mut out);
     out
+}
+
+/// The dotted key set on line `line` (from 1) of TOML `text` (`key = value` under the last
+/// `[section]` above it), when the line sets one.
+fn key_on_line(text: &str, line: usize) -> Option<String> {
+    let lines: Vec<&str> = text.lines().collect();
+    let (key, _) = lines.get(line.checked_sub(1)?)?.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    let section = lines[..line - 1].iter().rev().find_map(|l| {
+        let l = l.trim();
+        (l.starts_with('[') && !l.starts_with("[["))
+            .then(|| l.trim_matches(['[', ']']).trim().to_string())
+    });
+    Some(match section {
+        Some(s) if !s.is_empty() => format!("{s}.{key}"),
+        _ => key.to_string(),
+    })
 }
 
 fn one_line(m: &str) -> String {

@@ -17,7 +17,7 @@ impl ExperimentConfig {
         let opt = |key: &str, v: Option<f64>, centre: f64| match v {
             Some(v) => format!("{key} = {}\n", fmt_f64(v)),
             None => format!(
-                "# {key} = {}    # unset: centre of the arena\n",
+                "# {key} = {}    # unset: centre of the arena; 0 to the arena side\n",
                 fmt_f64(centre)
             ),
         };
@@ -27,32 +27,33 @@ impl ExperimentConfig {
             s,
             "\
 # entrobot configuration. Every value shown is the default, which reproduces the paper.
-# Lengths in cm, angles in radians, rewards in points.
+# Lengths in cm, angles in radians, rewards in points. Each note ends with the key's range
+# (values outside it are refused): within them every reward, measure and output is finite.
 
-# Master seed: decides every random stream (SPEC §8).
+# Master seed: decides every random stream (SPEC §8). Range: 0 to 2^63 − 1.
 seed = {seed}
 
 [world]
-arena_width = {aw}         # white area along x
-arena_height = {ah}        # white area along y
-robot_width = {rw}          # side of the square robot
-max_forward = {mf}         # longest forward move before noise
-edge_margin = {em}          # a forward move stops this far past the edge
-forward_noise_max = {fn_}    # overshoot drawn from U[0, forward_noise_max)
-turn_noise_max = {tn}      # turn error drawn from U[-turn_noise_max, turn_noise_max)
+arena_width = {aw}         # white area along x; (0, 1e6]
+arena_height = {ah}        # white area along y; (0, 1e6]
+robot_width = {rw}          # side of the square robot; (0, smaller arena side)
+max_forward = {mf}         # longest forward move before noise; (0, 1e6]
+edge_margin = {em}          # a forward move stops this far past the edge; [0, 1e6]
+forward_noise_max = {fn_}    # overshoot drawn from U[0, forward_noise_max); [0, 1e6]
+turn_noise_max = {tn}      # turn error drawn from U[-turn_noise_max, turn_noise_max); [0, π/2]
 # Choices (SPEC): where the paper is ambiguous, the default is its reading.
-sensor_inset = {si}          # sensors this far inside each corner (paper: at the corners)
+sensor_inset = {si}          # sensors this far inside each corner (paper: at the corners); [0, robot_width/2)
 forward_stop = \"{stop}\"      # \"first\": a move ends when the first front sensor is past the edge; \"both\"
-{sx}{sy}start_heading = {sh}         # start heading, counter-clockwise from +x
+{sx}{sy}start_heading = {sh}         # start heading, counter-clockwise from +x; any finite number
 
 [learning]
-moves = {lm}                # moves in the learning trial, counted from 0
-episode_length = {el}         # move t explores when t mod episode_length == 0
+moves = {lm}                # moves in the learning trial, counted from 0; [1, 2^53]
+episode_length = {el}         # move t explores when t mod episode_length == 0; [1, 2^53]
 
 {learner}
 [evaluation]
-runs = {er}                # frozen runs per policy (1 = the paper's protocol)
-moves = {ev}               # moves per run
+runs = {er}                # frozen runs per policy (1 = the paper's protocol); [1, 2^53], runs × moves at most 2^53
+moves = {ev}               # moves per run; [1, 2^53]
 policies = \"{ep}\"       # evaluate every policy of the \"history\", or the one in effect at \"checkpoints\" (every 10 moves, and the final one)
 ",
             seed = self.seed,
@@ -151,7 +152,7 @@ pub fn learner_section(params: &LearnerParams) -> String {
             ),
             "initial_value" => (
                 Some(fmt_f64(params.initial_value.unwrap_or(0.0))),
-                "value of an untried action (larger is optimistic)",
+                "value of an untried action (larger is optimistic), in [-1e12, 1e12]",
             ),
             _ => (None, ""),
         };

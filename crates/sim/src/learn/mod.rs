@@ -70,7 +70,7 @@ pub use monte_carlo::MonteCarloLearner;
 pub use paper::PaperLearner;
 pub use params::{
     DEFAULT_EPSILON, DEFAULT_GAMMA, DEFAULT_TD_ALPHA, ExplorationKind, LearnerKind, LearnerParams,
-    LearningParams, Returns, UpdateRule, ValueEstimate, Visits,
+    LearningParams, MAX_INITIAL_VALUE, Returns, UpdateRule, ValueEstimate, Visits, count,
 };
 pub use td::{TdLearner, TdTarget};
 pub use trial::{LearningStep, LearningTrial, drive_learning_trial, run_learning_trial};

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::explore::Explorer;
-use crate::world::ParamError;
+use crate::world::{MAX_COUNT, ParamError};
 
 /// When the learner re-evaluates its greedy policy (a SPEC §5 **Choice**).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -150,6 +150,11 @@ pub struct LearnerParams {
     pub initial_value: Option<f64>,
 }
 
+/// The largest magnitude of `initial_value`: values move from it by at most a reward per
+/// move (≤ 2·10⁵ points, see [`crate::world::MAX_LENGTH`]), so over `2⁵³` moves they stay
+/// below 10²² in magnitude, finite whatever the discount.
+pub const MAX_INITIAL_VALUE: f64 = 1e12;
+
 /// Default step size of the TD learners.
 pub const DEFAULT_TD_ALPHA: f64 = 0.1;
 /// Default discount of the learners that discount (Monte Carlo, Q-learning, SARSA).
@@ -251,12 +256,12 @@ impl LearnerParams {
             "(0, 1]",
         )?;
         if let Some(v) = self.initial_value
-            && !v.is_finite()
+            && (v.is_nan() || v.abs() > MAX_INITIAL_VALUE)
         {
             return Err(ParamError::new(
                 "learner.initial_value",
                 v,
-                "must be a finite number",
+                "must lie in [-1e12, 1e12] (values then stay finite over any trial)",
             ));
         }
         Ok(())
@@ -324,6 +329,21 @@ impl LearnerParams {
     }
 }
 
+/// Checks that the count `v` of `key` lies in `[1, 2⁵³]` ([`MAX_COUNT`]).
+pub fn count(key: &str, v: u64) -> Result<u64, ParamError> {
+    if v == 0 {
+        Err(ParamError::new(key, 0, "must be at least 1"))
+    } else if v > MAX_COUNT {
+        Err(ParamError::new(
+            key,
+            v,
+            "must lie in [1, 2^53 = 9007199254740992] (counts stay exact as floating-point numbers)",
+        ))
+    } else {
+        Ok(v)
+    }
+}
+
 /// The length and the exploration schedule of a learning trial (the `[learning]` section).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -346,16 +366,8 @@ impl Default for LearningParams {
 impl LearningParams {
     /// Checks the parameters (keys prefixed `learning.`).
     pub fn validate(&self) -> Result<(), ParamError> {
-        if self.moves == 0 {
-            return Err(ParamError::new("learning.moves", 0, "must be at least 1"));
-        }
-        if self.episode_length == 0 {
-            return Err(ParamError::new(
-                "learning.episode_length",
-                0,
-                "must be at least 1",
-            ));
-        }
+        count("learning.moves", self.moves)?;
+        count("learning.episode_length", self.episode_length)?;
         Ok(())
     }
 }

@@ -15,7 +15,7 @@ use rand_xoshiro::rand_core::SeedableRng;
 
 mod params;
 
-pub use params::{ForwardStop, ParamError, Pose, WorldParams, wrap_angle};
+pub use params::{ForwardStop, MAX_COUNT, MAX_LENGTH, ParamError, Pose, WorldParams, wrap_angle};
 
 /// Points of reward per cm travelled forward (one point per 10 cm, SPEC §4).
 pub const POINTS_PER_CM: f64 = 0.1;

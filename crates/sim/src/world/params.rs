@@ -108,6 +108,39 @@ fn finite(key: &str, v: f64) -> Result<f64, ParamError> {
     }
 }
 
+/// The longest length any world key may take (cm): 10 km, a hundred times the paper's arena.
+/// A move then travels at most `max_forward + forward_noise_max ≤ 2·10⁶` cm and earns at
+/// most `2·10⁵` points, so every position, reward and total over `2⁵³` moves of `2⁵³` runs
+/// stays finite (below 10⁴⁸, far from `f64::MAX`).
+pub const MAX_LENGTH: f64 = 1e6;
+
+/// The largest count a configuration may give (moves, runs, episode length): `2⁵³`, the
+/// largest integer below which every count is exact as an `f64` (frequencies and means).
+pub const MAX_COUNT: u64 = 1 << 53;
+
+/// `v` at most [`MAX_LENGTH`], in `range` (for the message).
+fn at_most_max_length(key: &str, v: f64, range: &str) -> Result<f64, ParamError> {
+    if v <= MAX_LENGTH {
+        Ok(v)
+    } else {
+        Err(ParamError::new(
+            key,
+            v,
+            format!("must lie in {range} cm (at most 1e6 cm keeps every reward and sum finite)"),
+        ))
+    }
+}
+
+/// A length in `(0, MAX_LENGTH]`.
+fn length(key: &str, v: f64) -> Result<f64, ParamError> {
+    at_most_max_length(key, positive(key, v)?, "(0, 1e6]")
+}
+
+/// A length in `[0, MAX_LENGTH]`.
+fn length_or_zero(key: &str, v: f64) -> Result<f64, ParamError> {
+    at_most_max_length(key, non_negative(key, v)?, "[0, 1e6]")
+}
+
 fn positive(key: &str, v: f64) -> Result<f64, ParamError> {
     if finite(key, v)? > 0.0 {
         Ok(v)
@@ -137,8 +170,8 @@ impl WorldParams {
     /// Checks every parameter; the error names the first key that is out of range
     /// (keys are prefixed `world.`).
     pub fn validate(&self) -> Result<(), ParamError> {
-        let w = positive("world.arena_width", self.arena_width)?;
-        let h = positive("world.arena_height", self.arena_height)?;
+        let w = length("world.arena_width", self.arena_width)?;
+        let h = length("world.arena_height", self.arena_height)?;
         let r = positive("world.robot_width", self.robot_width)?;
         if r >= w.min(h) {
             return Err(ParamError::new(
@@ -147,9 +180,9 @@ impl WorldParams {
                 format!("the robot must be smaller than the arena ({w} × {h} cm)"),
             ));
         }
-        positive("world.max_forward", self.max_forward)?;
-        non_negative("world.edge_margin", self.edge_margin)?;
-        non_negative("world.forward_noise_max", self.forward_noise_max)?;
+        length("world.max_forward", self.max_forward)?;
+        length_or_zero("world.edge_margin", self.edge_margin)?;
+        length_or_zero("world.forward_noise_max", self.forward_noise_max)?;
         let t = non_negative("world.turn_noise_max", self.turn_noise_max)?;
         if t > FRAC_PI_2 {
             return Err(ParamError::new(
