@@ -185,3 +185,23 @@ impl<T: Serialize + Copy> Layer for KeyFlag<T> {
         set_flag(sources, self.0, self.1, self.2)
     }
 }
+
+/// `--force`.
+#[derive(Args, Debug)]
+pub(crate) struct ForceFlag {
+    /// Run a request of more than 10^10 simulated moves (the memory and disk checks still
+    /// apply).
+    #[arg(long)]
+    pub(crate) force: bool,
+}
+
+/// Refuses `estimate` when it breaks this machine's limits (moves unless `force`, memory,
+/// the free disk of `out` when the command writes there): one line, before any work.
+pub(crate) fn check_size(
+    estimate: &entrobot_lab::limits::Estimate,
+    force: &ForceFlag,
+    out: Option<&std::path::Path>,
+) -> anyhow::Result<()> {
+    use entrobot_lab::limits::{Limits, check};
+    Ok(check(estimate, &Limits::here(force.force, out), out)?)
+}

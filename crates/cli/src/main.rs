@@ -18,12 +18,16 @@ use entrobot_info::Estimator;
 use entrobot_lab::analysis;
 use entrobot_lab::config::learner_section;
 use entrobot_lab::documents;
-use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
+use entrobot_lab::experiment::{evaluate_streamed, learning_history, reproduce_checked};
+use entrobot_lab::limits;
 use entrobot_lab::results::reproduce::stage_reproduction;
 use entrobot_lab::results::{Invocation, Transaction};
 use entrobot_lab::tables;
 use entrobot_sim::{LearnerKind, LearnerParams, Policy};
-use flags::{ConfigFile, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, parse_learner};
+use flags::{
+    ConfigFile, ForceFlag, JsonFlag, KeyFlag, LearnerFlag, RunsFlag, SeedFlag, check_size,
+    parse_learner,
+};
 
 /// entrobot: does learning imply a decrease in the entropy of behaviour?
 ///
@@ -86,6 +90,8 @@ struct ReproduceArgs {
     /// paper as JSON instead of text (the files are written all the same).
     #[arg(long)]
     json: bool,
+    #[command(flatten)]
+    force: ForceFlag,
 }
 
 #[derive(Args, Debug)]
@@ -105,6 +111,8 @@ struct LearnArgs {
     moves: Option<u64>,
     #[command(flatten)]
     json: JsonFlag,
+    #[command(flatten)]
+    force: ForceFlag,
 }
 
 #[derive(Args, Debug)]
@@ -130,6 +138,8 @@ struct EvaluateArgs {
     checkpoint: Option<u64>,
     #[command(flatten)]
     json: JsonFlag,
+    #[command(flatten)]
+    force: ForceFlag,
 }
 
 #[derive(Args, Debug)]
@@ -156,6 +166,8 @@ struct BenchArgs {
     learning_moves: u64,
     #[command(flatten)]
     json: JsonFlag,
+    #[command(flatten)]
+    force: ForceFlag,
 }
 
 #[derive(Args, Debug)]
@@ -302,7 +314,14 @@ fn cmd_reproduce(a: ReproduceArgs, started: Instant, out: &mut dyn Write) -> Res
     let config = a.config.load(&[&a.seed, &a.runs, &a.learner])?;
     check_out_dir(&a.out)?;
     check_config_outside(a.config.config.as_deref(), &a.out)?;
-    let rep = reproduce(&config, a.trial);
+    // Sized before anything is allocated: with the fewest policies the configuration can
+    // evaluate, then again with the trial's own once it has learned.
+    let size = |policies, known| {
+        let estimate = limits::reproduce(&config, policies, known);
+        check_size(&estimate, &a.force, Some(&a.out))
+    };
+    size(limits::policies_at_least(&config), false)?;
+    let rep = reproduce_checked(&config, a.trial, true, true, |p| size(p, true))?;
     if !a.json {
         print_reproduction(&rep, a.wide, out)?;
     }
@@ -412,7 +431,9 @@ fn replaceable_reproduction(dir: &Path) -> bool {
 fn cmd_learn(a: LearnArgs, out: &mut dyn Write) -> Result<()> {
     let moves = KeyFlag("learning.moves", "--moves", a.moves);
     let config = a.config.load(&[&a.seed, &moves, &a.learner])?;
-    let trial = learning_trial(&config, a.trial);
+    check_size(&limits::learn(&config), &a.force, None)?;
+    // Only the policy history is printed: the moves are streamed, not kept.
+    let trial = learning_history(&config, a.trial);
     let history = &trial.history;
     if a.json.json {
         let mut doc = documents::learning_document(&config, &trial);
@@ -449,14 +470,14 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
         }
         None => 0,
     };
-    let eval = evaluate_policies(&config, 0, &[(number, &policy)])
-        .pop()
-        .expect("one policy in, one out");
+    check_size(&limits::evaluate(&config), &a.force, None)?;
+    // Only aggregates are printed: the runs are aggregated as they finish.
+    let eval = evaluate_streamed(&config, 0, number, &policy);
     if a.json.json {
-        let doc = documents::evaluation_document(&config, &policy, &eval);
+        let doc = documents::evaluation_document(&config, &policy, eval);
         writeln!(out, "{}", serde_json::to_string_pretty(&doc)?)?;
     } else {
-        write!(out, "{}", tables::evaluation_text(&config, &policy, &eval))?;
+        write!(out, "{}", tables::evaluation_text(&config, &policy, eval))?;
     }
     Ok(())
 }
@@ -473,6 +494,11 @@ fn cmd_bench(a: BenchArgs, out: &mut dyn Write) -> Result<()> {
             config.evaluation.moves
         );
     }
+    check_size(
+        &limits::bench(&config, a.moves, a.learning_moves),
+        &a.force,
+        None,
+    )?;
     let r = entrobot_lab::bench::measure(&config, a.moves, a.learning_moves);
     let learning_rate = r.learning_moves_per_s;
     let (trials, policies, learned) = (r.learning_trials, r.learning_policies, &r.learned_policy);

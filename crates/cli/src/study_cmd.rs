@@ -14,7 +14,7 @@ use entrobot_lab::results::Invocation;
 use entrobot_lab::study::{self, Finished, Job, JobKind, Outcome, RunOptions, Shard, StudyError};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::flags::{self, ConfigFile, Layer, LearnerFlag, SeedFlag};
+use crate::flags::{self, ConfigFile, ForceFlag, Layer, LearnerFlag, SeedFlag};
 
 /// Units per block per thread: a block is at most this many trials per thread in memory, and
 /// an interruption loses at most one block.
@@ -52,6 +52,8 @@ pub struct StudyArgs {
     resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
+    #[command(flatten)]
+    force: ForceFlag,
 }
 
 #[derive(Args, Debug)]
@@ -81,6 +83,8 @@ pub struct SweepArgs {
     resume: Option<PathBuf>,
     #[command(flatten)]
     common: Common,
+    #[command(flatten)]
+    force: ForceFlag,
 }
 
 #[derive(Args, Debug)]
@@ -391,6 +395,21 @@ fn print_finished(f: &Finished, dir: &Path, json: bool, out: &mut dyn Write) -> 
     Ok(())
 }
 
+/// The part of a whole job's `estimate` that a shard of `len` of its `units` runs (its moves
+/// and output; the memory per thread is the same).
+fn shard_share(
+    mut estimate: entrobot_lab::limits::Estimate,
+    len: u64,
+    units: u64,
+) -> entrobot_lab::limits::Estimate {
+    if units > 0 && len < units {
+        let part = |n: u128| n.saturating_mul(len as u128) / units as u128;
+        estimate.moves = part(estimate.moves);
+        estimate.output = part(estimate.output);
+    }
+    estimate
+}
+
 /// The output directory of a run: `out`, or `out/shard-I-of-N` for a shard.
 fn shard_dir(out: &Path, shard: &Shard) -> PathBuf {
     if shard.count == 1 {
@@ -400,7 +419,12 @@ fn shard_dir(out: &Path, shard: &Shard) -> PathBuf {
     }
 }
 
-fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepared> {
+fn new_run(
+    job: Job,
+    common: &Common,
+    force: &ForceFlag,
+    default_out: &str,
+) -> Result<study::Prepared> {
     let units = job.units();
     let shard = match resolve_shard(common.shard.as_deref())? {
         Some((i, n)) => Shard::of(i, n, units)?,
@@ -410,6 +434,17 @@ fn new_run(job: Job, common: &Common, default_out: &str) -> Result<study::Prepar
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(default_out));
+    // Sized before the directory is touched: this shard's trials, on its threads.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get() as u64);
+    let threads = common.threads.unwrap_or(cores).min(shard.len().max(1));
+    let estimate = entrobot_lab::limits::study(
+        command(job.kind),
+        job.points.iter().map(|p| &p.config),
+        job.trials,
+        threads,
+    );
+    let estimate = shard_share(estimate, shard.len(), units);
+    flags::check_size(&estimate, force, Some(&out))?;
     Ok(study::prepare_new(&shard_dir(&out, &shard), job, shard)?)
 }
 
@@ -424,7 +459,7 @@ pub fn cmd_study(a: StudyArgs, started: Instant, out: &mut dyn Write) -> Result<
             let mut job = Job::study(config.into_config(), a.trials);
             job.power_ladder = a.power_ladder.clone().map(|l| l.0);
             job.check_ladders()?;
-            Ok(new_run(job, &a.common, "study")?)
+            Ok(new_run(job, &a.common, &a.force, "study")?)
         }
     };
     execute(prepared, &a.common, JobKind::Study, started, out)
@@ -449,7 +484,7 @@ pub fn cmd_sweep(a: SweepArgs, started: Instant, out: &mut dyn Write) -> Result<
             let mut job = plan.job;
             job.power_ladder = a.power_ladder.clone().map(|l| l.0);
             job.check_ladders()?;
-            Ok(new_run(job, &a.common, "sweep")?)
+            Ok(new_run(job, &a.common, &a.force, "sweep")?)
         }
     };
     execute(prepared, &a.common, JobKind::Sweep, started, out)

@@ -15,7 +15,7 @@ use entrobot_sim::{
 use entrobot_sim::lanes::{Isa, LANES, LaneRun, rollout_lanes_on};
 
 use crate::config::ExperimentConfig;
-use crate::experiment::{evaluation_path, evaluation_run, learning_trial, world};
+use crate::experiment::{evaluation_path, evaluation_run, learning_history, world};
 
 /// Runs `policy` frozen for at least `moves` moves in runs of `config.evaluation.moves`
 /// (each run with its own streams, as in an evaluation); returns the moves made and the sum
@@ -180,7 +180,8 @@ pub fn min_moves(config: &ExperimentConfig) -> u64 {
 /// parts) and learning trials of `learning_moves` moves (trials 0, 1, … until `moves` moves
 /// were learned), each after a short warm-up.
 pub fn measure(config: &ExperimentConfig, moves: u64, learning_moves: u64) -> BenchReport {
-    let learned = learning_trial(config, 0).history.last().policy.clone();
+    // The trial's moves are not kept: only its final policy is timed.
+    let learned = learning_history(config, 0).history.last().policy.clone();
     let random = Policy::random(SensorState::COUNT);
     let part = moves.div_ceil(PARTS);
     let isa = Isa::detect();

@@ -8,8 +8,9 @@ use serde_json::{Map, Value, json};
 use crate::analysis::Analysis;
 use crate::comparison::Comparison;
 use crate::config::ExperimentConfig;
-use crate::experiment::{PolicyEvaluation, Reproduction};
+use crate::experiment::{EvaluationSummary, Reproduction};
 use crate::measures::Measure;
+use crate::stats::Estimate;
 
 /// The policies of a history: `[{"number", "first_move", "moves", "actions": {"<state
 /// name>": "F"|"L"|"R"|"A"|"N"|"RAND"}}]`, every one of the 16 states in `actions`.
@@ -50,10 +51,11 @@ pub fn learning_document<I>(config: &ExperimentConfig, trial: &LearningTrial<I>)
 pub fn evaluation_document(
     config: &ExperimentConfig,
     policy: &Policy,
-    eval: &PolicyEvaluation,
+    eval: impl Into<EvaluationSummary>,
 ) -> Value {
+    let eval: EvaluationSummary = eval.into();
     let total: u64 = eval.state_counts.iter().sum();
-    let (mean, ci) = means_and_ci(eval);
+    let (mean, ci) = means_and_ci(|m| eval.estimate(m));
     let freq: Map<String, Value> = SensorState::all()
         .map(|s| {
             (
@@ -74,11 +76,13 @@ pub fn evaluation_document(
 }
 
 /// Every measure's mean and 95% half-width (`null` without spread) over `eval`'s runs.
-fn means_and_ci(eval: &PolicyEvaluation) -> (Map<String, Value>, Map<String, Value>) {
+fn means_and_ci(
+    estimate: impl Fn(Measure) -> Estimate,
+) -> (Map<String, Value>, Map<String, Value>) {
     let mut mean = Map::new();
     let mut ci = Map::new();
     for m in Measure::ALL {
-        let e = eval.estimate(m);
+        let e = estimate(m);
         mean.insert(m.key().into(), json!(e.mean));
         ci.insert(m.key().into(), json!(e.half_width()));
     }
@@ -98,7 +102,7 @@ pub fn reproduction_document(rep: &Reproduction, comparison: &Comparison, out: &
         .iter()
         .zip(records)
         .map(|(p, mut record)| {
-            let (mean, ci) = means_and_ci(&p.evaluation);
+            let (mean, ci) = means_and_ci(|m| p.evaluation.estimate(m));
             record["mean"] = Value::Object(mean);
             record["ci95"] = Value::Object(ci);
             record["predicted_H_action"] = json!(p.prediction.h_action);

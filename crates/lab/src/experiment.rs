@@ -16,7 +16,7 @@ use crate::findings::{self, Finding, PolicyPoint};
 use crate::measures::{
     Measure, Prediction, RunCounts, RunMeasures, SequenceMeasure, SequenceMeasures, predict,
 };
-use crate::stats::Estimate;
+use crate::stats::{Estimate, Welford};
 
 /// Runs learning trial `trial` of `config` (seeded from `(config.seed, trial)`). The
 /// configuration must be valid.
@@ -66,6 +66,117 @@ pub fn evaluation_run(
         config.evaluation.moves,
         on_step,
     );
+}
+
+/// The policy history and visited states of learning trial `trial` of `config`, its moves
+/// streamed and dropped: the same history as [`learning_trial`]'s in memory that does not
+/// grow with the moves (the returned trial's `steps` are empty).
+pub fn learning_history(config: &ExperimentConfig, trial: u64) -> LearningTrial<Pose> {
+    let mut world = world(config);
+    let mut learner = AnyLearner::new(
+        world.n_states(),
+        world.n_actions(),
+        &config.learner,
+        &config.learning,
+    );
+    let path = StreamPath::Learning { trial };
+    let mut agent = stream(config.seed, StreamKind::Agent, path);
+    let (history, visited) = learner.drive(
+        &mut world,
+        &config.learning,
+        stream_seed(config.seed, StreamKind::World, path),
+        &mut agent,
+        |_| {},
+    );
+    LearningTrial {
+        steps: Vec::new(),
+        history,
+        visited,
+    }
+}
+
+/// Runs per block of a streamed evaluation ([`evaluate_streamed`]): a whole number of lane
+/// batches, enough to keep every thread busy.
+pub const EVALUATION_BLOCK: u64 = LANES as u64 * 1024;
+
+/// What `entrobot evaluate` prints of a policy's evaluation: every measure's estimate and the
+/// pooled state counts, without the runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EvaluationSummary {
+    /// Every measure's estimate, indexed by [`Measure::index`].
+    pub estimates: [Estimate; Measure::COUNT],
+    /// How often each state was met, pooled over all runs.
+    pub state_counts: [u64; SensorState::COUNT],
+}
+
+impl EvaluationSummary {
+    /// Mean and spread of `m` over the runs.
+    pub fn estimate(&self, m: Measure) -> Estimate {
+        self.estimates[m.index()]
+    }
+}
+
+impl From<&PolicyEvaluation> for EvaluationSummary {
+    fn from(e: &PolicyEvaluation) -> EvaluationSummary {
+        EvaluationSummary {
+            estimates: e.estimates(),
+            state_counts: e.state_counts,
+        }
+    }
+}
+
+/// Evaluates policy `number` of trial `trial` over `config.evaluation.runs` frozen runs,
+/// aggregating the runs as they finish ([`EVALUATION_BLOCK`] at a time): memory does not
+/// grow with the runs. The same estimates as [`evaluate_policies`], bit for bit (the runs
+/// are the same and pushed in run order).
+pub fn evaluate_streamed(
+    config: &ExperimentConfig,
+    trial: u64,
+    number: u64,
+    policy: &Policy,
+) -> EvaluationSummary {
+    let (runs, moves) = (config.evaluation.runs, config.evaluation.moves);
+    let world = world(config);
+    let mut acc = [Welford::default(); Measure::COUNT];
+    let mut state_counts = [0u64; SensorState::COUNT];
+    let mut start = 0;
+    while start < runs {
+        let end = runs.min(start + EVALUATION_BLOCK);
+        let items: Vec<LaneRun> = (start..end)
+            .map(|run| {
+                let path = evaluation_path(config, trial, number, run);
+                LaneRun {
+                    policy,
+                    world_seed: stream_seed(config.seed, StreamKind::World, path),
+                    agent_seed: stream_seed(config.seed, StreamKind::Agent, path),
+                }
+            })
+            .collect();
+        let counts: Vec<RunCounts> = items
+            .par_chunks(LANES)
+            .flat_map_iter(|chunk| {
+                let mut counts = Vec::with_capacity(chunk.len());
+                rollout_lanes_tally(&world, chunk, moves, RunCounts::tally_bin, |_, t| {
+                    counts.push(RunCounts::from_tally(t))
+                });
+                counts
+            })
+            .collect();
+        for c in &counts {
+            let m = c.measures();
+            for (a, &x) in acc.iter_mut().zip(&m.0) {
+                a.push(x);
+            }
+            for (t, x) in state_counts.iter_mut().zip(c.states()) {
+                *t += x;
+            }
+        }
+        start = end;
+    }
+    EvaluationSummary {
+        estimates: acc.map(|a| a.estimate()),
+        state_counts,
+    }
 }
 
 /// Learning-time checkpoints are this many moves apart.
@@ -416,10 +527,27 @@ pub(crate) fn reproduce_inner(
     trajectories: bool,
     explain: bool,
 ) -> Reproduction {
+    match reproduce_checked(config, trial, trajectories, explain, |_| Ok::<(), ()>(())) {
+        Ok(r) => r,
+        Err(()) => unreachable!("the check accepts every trial"),
+    }
+}
+
+/// [`reproduce_with`], asking `check` with the number of policies to evaluate once the
+/// learning trial has run and before any evaluation run is allocated: its error stops the
+/// reproduction (`entrobot reproduce` checks the size of the evaluation then).
+pub fn reproduce_checked<E>(
+    config: &ExperimentConfig,
+    trial: u64,
+    trajectories: bool,
+    explain: bool,
+    check: impl FnOnce(u64) -> Result<(), E>,
+) -> Result<Reproduction, E> {
     let t0 = Instant::now();
     let learning = learning_trial(config, trial);
     let t1 = Instant::now();
     let records = &evaluated_records(config, &learning.history);
+    check(records.len() as u64)?;
     let inputs: Vec<(u64, &Policy)> = records
         .iter()
         .map(|r| (r.number as u64, &r.policy))
@@ -440,7 +568,7 @@ pub(crate) fn reproduce_inner(
     let points: Vec<PolicyPoint> = policies.iter().map(EvaluatedPolicy::point).collect();
     let findings = findings::decide_with(&points, explain);
     let t2 = Instant::now();
-    Reproduction {
+    Ok(Reproduction {
         config: config.clone(),
         trial,
         learning,
@@ -450,5 +578,38 @@ pub(crate) fn reproduce_inner(
             learning_s: (t1 - t0).as_secs_f64(),
             evaluation_s: (t2 - t1).as_secs_f64(),
         },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_streamed_evaluation_is_the_evaluation_bit_for_bit() {
+        let mut config = ExperimentConfig::default();
+        // More than one block, the last one partial and not a whole number of lanes.
+        config.evaluation.runs = EVALUATION_BLOCK + LANES as u64 + 3;
+        config.evaluation.moves = 20;
+        let policy = Policy::parse_robot("0=F,1=R,2=L,3=A").unwrap();
+        for policies in [EvaluatedPolicies::History, EvaluatedPolicies::Checkpoints] {
+            config.evaluation.policies = policies;
+            let whole = evaluate_policies(&config, 0, &[(3, &policy)])
+                .pop()
+                .unwrap();
+            let streamed = evaluate_streamed(&config, 0, 3, &policy);
+            assert_eq!(streamed, EvaluationSummary::from(&whole));
+        }
+    }
+
+    #[test]
+    fn a_streamed_learning_trial_has_the_same_history() {
+        let mut config = ExperimentConfig::default();
+        config.learning.moves = 3000;
+        let kept = learning_trial(&config, 2);
+        let streamed = learning_history(&config, 2);
+        assert_eq!(streamed.history, kept.history);
+        assert_eq!(streamed.visited, kept.visited);
+        assert!(streamed.steps.is_empty() && kept.steps.len() == 3000);
     }
 }

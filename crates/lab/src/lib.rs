@@ -16,6 +16,7 @@
 //! | [`config`] | the configuration: its keys and defaults, and the one pipeline of layered sources ([`config::Sources`]) into a [`config::Validated`] configuration |
 //! | [`experiment`] | the protocol: the learning trial, every policy evaluated by frozen runs (through `entrobot_sim::lanes`), [`reproduce`] |
 //! | [`measures`] | the measures of one run: entropies of state, action and binned reward, total reward, sequence measures |
+//! | [`limits`] | the size of a request (moves, memory, output per command) estimated before anything is allocated, and the checks against `--force`, the memory and the disk |
 //! | [`stats`] | mean, standard error and 95% half-width over runs ([`Estimate`]) |
 //! | [`findings`] | the paper's findings C1–C6 decided for one trial |
 //! | [`comparison`] | how one trial compares with the paper's, and the seed's first paper-like trial |
@@ -44,6 +45,7 @@ pub mod documents;
 pub mod effects;
 pub mod experiment;
 pub mod findings;
+pub mod limits;
 pub mod measures;
 pub mod provenance;
 pub mod results;
@@ -57,4 +59,4 @@ pub use findings::{Finding, PolicyPoint};
 pub use measures::{
     Measure, RewardBinning, RunCounts, RunMeasures, SequenceMeasure, SequenceMeasures,
 };
-pub use stats::Estimate;
+pub use stats::{Estimate, Welford};

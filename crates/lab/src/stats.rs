@@ -27,20 +27,11 @@ impl Estimate {
     /// assert_eq!(e.half_width(), Some(1.96 * (1.0 / 3f64.sqrt()))); // 1.96 · s / √n
     /// ```
     pub fn of(values: impl IntoIterator<Item = f64>) -> Estimate {
-        // Two passes over a small buffer would allocate; Welford's update is exact enough and
-        // order-fixed, so results do not depend on threads.
-        let (mut n, mut mean, mut m2) = (0u64, 0.0f64, 0.0f64);
+        let mut w = Welford::default();
         for x in values {
-            n += 1;
-            let d = x - mean;
-            mean += d / n as f64;
-            m2 += d * (x - mean);
+            w.push(x);
         }
-        Estimate {
-            n,
-            mean,
-            sd: (n > 1).then(|| (m2 / (n - 1) as f64).max(0.0).sqrt()),
-        }
+        w.estimate()
     }
 
     /// Standard error `s / √n`, 0 when `n = 1` (SPEC §9).
@@ -51,6 +42,37 @@ impl Estimate {
     /// The 95% half-width `1.96 · s / √n`, `None` when `n = 1`.
     pub fn half_width(&self) -> Option<f64> {
         self.sd.map(|_| Z95 * self.se())
+    }
+}
+
+/// The running mean and spread of values given one at a time: [`Estimate::of`] without
+/// holding the values. Two passes over a small buffer would allocate; Welford's update is
+/// exact enough and order-fixed, so values pushed in the same order give the same estimate
+/// bit for bit, whatever the threads.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Welford {
+    n: u64,
+    mean: f64,
+    m2: f64,
+}
+
+impl Welford {
+    /// Adds the next value.
+    pub fn push(&mut self, x: f64) {
+        self.n += 1;
+        let d = x - self.mean;
+        self.mean += d / self.n as f64;
+        self.m2 += d * (x - self.mean);
+    }
+
+    /// The estimate of the values pushed so far.
+    pub fn estimate(&self) -> Estimate {
+        let (n, mean, m2) = (self.n, self.mean, self.m2);
+        Estimate {
+            n,
+            mean,
+            sd: (n > 1).then(|| (m2 / (n - 1) as f64).max(0.0).sqrt()),
+        }
     }
 }
 

@@ -5,7 +5,7 @@ use comfy_table::{ContentArrangement, Table, presets::UTF8_FULL_CONDENSED};
 use entrobot_sim::{Policy, PolicyHistory, SensorState};
 
 use crate::config::ExperimentConfig;
-use crate::experiment::{PolicyEvaluation, Reproduction};
+use crate::experiment::{EvaluationSummary, Reproduction};
 use crate::findings::Finding;
 use crate::measures::{Measure, SequenceMeasure};
 use crate::stats::Estimate;
@@ -183,8 +183,9 @@ fn wrap(prefix: &str, text: &str, width: usize, indent: usize) -> String {
 pub fn evaluation_text(
     config: &ExperimentConfig,
     policy: &Policy,
-    eval: &PolicyEvaluation,
+    eval: impl Into<EvaluationSummary>,
 ) -> String {
+    let eval: EvaluationSummary = eval.into();
     let (runs, what) = runs_caption(config.evaluation.runs, config.evaluation.moves);
     let mut s = format!(
         "Policy {} over {runs} (seed {}): {what}\n\n",

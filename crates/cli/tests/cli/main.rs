@@ -5,6 +5,7 @@ mod answer;
 mod bad_input;
 mod commands;
 mod config;
+mod limits;
 mod messages;
 mod reproduce;
 mod rough_edges;

@@ -132,6 +132,9 @@ pub enum PlanProblem {
         /// The measures a figure may show.
         known: Vec<String>,
     },
+    /// A grid of more points than a sweep may have (the message gives the sizes).
+    #[error("{0}")]
+    TooLarge(String),
     /// `figure.x` takes values that are not numbers.
     #[error("figure.x: {x} must take numeric values")]
     FigureNotNumeric {
@@ -200,6 +203,9 @@ pub fn parse_plan(
                 }
                 lists.push((key, list));
             }
+            // Sized before a point is built: a grid's product can exceed any memory.
+            crate::limits::check_grid(lists.iter().map(|(_, l)| l.len()))
+                .map_err(|e| err(PlanProblem::TooLarge(e.0)))?;
             let mut combos: Vec<Vec<(String, Value)>> = vec![Vec::new()];
             for (k, list) in &lists {
                 combos = combos

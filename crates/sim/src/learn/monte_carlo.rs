@@ -41,7 +41,11 @@ impl MonteCarloLearner {
             visits: params.visits.unwrap_or_default(),
             alpha: params.alpha_or_default(),
             gamma: params.gamma_or_default(),
-            episode: Vec::with_capacity(learning.episode_length as usize),
+            // Grown as the episode goes (an episode may be longer than the trial): no
+            // allocation sized by a configured number up front.
+            episode: Vec::with_capacity(
+                learning.episode_length.min(learning.moves).min(1 << 12) as usize
+            ),
             seen: vec![false; n_states * n_actions],
         }
     }
