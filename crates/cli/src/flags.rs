@@ -197,3 +197,14 @@ impl<T: Serialize + Copy> Layer for KeyFlag<T> {
         set_flag(sources, self.0, self.1, self.2)
     }
 }
+
+/// Refuses `estimate` when it breaks this machine's limits (moves unless `force`, memory,
+/// the free disk of `out` when the command writes there): one line, before any work.
+pub(crate) fn check_size(
+    estimate: &entrobot_lab::limits::Estimate,
+    force: &ForceFlag,
+    out: Option<&std::path::Path>,
+) -> anyhow::Result<()> {
+    use entrobot_lab::limits::{Limits, check};
+    Ok(check(estimate, &Limits::here(force.force, out), out)?)
+}

@@ -429,6 +429,21 @@ fn print_finished(f: &Finished, dir: &Path, json: bool, out: &mut dyn Write) -> 
     Ok(())
 }
 
+/// The part of a whole job's `estimate` that a shard of `len` of its `units` runs (its moves
+/// and output; the memory per thread is the same).
+fn shard_share(
+    mut estimate: entrobot_lab::limits::Estimate,
+    len: u64,
+    units: u64,
+) -> entrobot_lab::limits::Estimate {
+    if units > 0 && len < units {
+        let part = |n: u128| n.saturating_mul(len as u128) / units as u128;
+        estimate.moves = part(estimate.moves);
+        estimate.output = part(estimate.output);
+    }
+    estimate
+}
+
 /// The output directory of a run: `out`, or `out/shard-I-of-N` for a shard.
 fn shard_dir(out: &Path, shard: &Shard) -> PathBuf {
     if shard.count == 1 {
@@ -452,6 +467,17 @@ fn new_run(job: Job, common: &Common, writer: Writer) -> Result<study::Prepared>
             _ => "study",
         })
     });
+    // Sized before the directory is touched: this shard's trials, on its threads.
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get() as u64);
+    let threads = common.threads.unwrap_or(cores).min(shard.len().max(1));
+    let estimate = entrobot_lab::limits::study(
+        command(job.kind),
+        job.points.iter().map(|p| &p.config),
+        job.trials,
+        threads,
+    );
+    let estimate = shard_share(estimate, shard.len(), units);
+    flags::check_size(&estimate, &common.force, Some(&out))?;
     let force = common.force.force;
     let dir = shard_dir(&out, &shard);
     if shard.count != 1 {

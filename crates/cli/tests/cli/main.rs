@@ -7,6 +7,7 @@ mod commands;
 mod config;
 mod force;
 mod interrupts;
+mod limits;
 mod messages;
 mod report_validation;
 mod reproduce;
