@@ -5,8 +5,9 @@
 //! files: byte flips, truncations, inserted and deleted fields and lines). Every input must be refused with a
 //! clean one-line error or accepted with finite results: never a panic or an abort.
 //!
-//! `cargo test` runs a bounded number of cases per target (seconds). A longer run sets the
-//! case count per target with `ENTROBOT_FUZZ_CASES`:
+//! `cargo test` runs a bounded number of cases per target (seconds), the same inputs every
+//! time. A longer run sets the case count per target with `ENTROBOT_FUZZ_CASES` (new inputs
+//! each run; `ENTROBOT_FUZZ_SEED=N` repeats one):
 //!
 //! ```text
 //! ENTROBOT_FUZZ_CASES=20000 cargo test --release -p entrobot-lab --test fuzz_parsers
@@ -28,17 +29,26 @@ use entrobot_lab::results::{Invocation, ReproduceDir};
 use entrobot_lab::study::{self, Job, RecordsReader, RunOptions, Shard, parse_plan};
 use entrobot_lab::{ConfigError, ExperimentConfig};
 use proptest::prelude::*;
-use proptest::test_runner::Config as ProptestConfig;
+use proptest::test_runner::{Config as ProptestConfig, RngSeed};
 
 /// Cases per target: `ENTROBOT_FUZZ_CASES`, else `default` (the bounded run of `cargo test`).
 fn cases(default: u32) -> ProptestConfig {
-    let n = std::env::var("ENTROBOT_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.trim().parse().ok())
-        .unwrap_or(default);
+    let env = |k: &str| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.trim().parse::<u64>().ok())
+    };
+    let long = env("ENTROBOT_FUZZ_CASES");
     ProptestConfig {
-        cases: n,
-        // Crashes are kept as named regression tests below, not in files beside the tests.
+        cases: long.map_or(default, |n| n.min(u32::MAX as u64) as u32),
+        // The bounded run of `cargo test` is the same every time; a longer run draws new
+        // inputs unless `ENTROBOT_FUZZ_SEED` fixes them.
+        rng_seed: match (env("ENTROBOT_FUZZ_SEED"), long) {
+            (Some(seed), _) => RngSeed::Fixed(seed),
+            (None, Some(_)) => RngSeed::Random,
+            (None, None) => RngSeed::Fixed(0x656e_7472_6f62_6f74),
+        },
+        // Crashes are kept as named regression tests, not in files beside the tests.
         failure_persistence: None,
         ..ProptestConfig::default()
     }
@@ -277,6 +287,13 @@ fn run_shortened(mut config: ExperimentConfig, what: &str) {
         return; // the sizes cut down clash with another key: nothing to run
     };
     let rep = reproduce(config.config(), 0);
+    // What the writer writes, its reader reads back (the report's rules are the writer's).
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("r");
+    write_reproduction(&dir, &rep, invocation())
+        .unwrap_or_else(|e| panic!("an accepted configuration cannot be written: {e}\n{what}"));
+    ReproduceDir::read(&dir)
+        .unwrap_or_else(|e| panic!("a fresh result is refused by its reader: {e}\n{what}"));
     let rows = ReproduceRows::of(
         &rep,
         Invocation {
@@ -672,4 +689,33 @@ fn regression_runs_shorter_than_the_longest_block_are_finite_and_read_back() {
             "moves = {moves}"
         );
     }
+}
+
+/// Found by the first CLI run of `examples/learners-base.toml`, then by
+/// `configuration_keys_set_to_extremes_are_refused_or_run_finite` once it read its results
+/// back: with `evaluation.policies = "checkpoints"` the final policy has `T = 0` and
+/// `learning.csv` numbers the history's policies, not the checkpoints; the reader must take
+/// the writer's files as they are.
+#[test]
+fn regression_a_checkpoints_evaluation_reads_back() {
+    check_config_text("evaluation.policies = \"checkpoints\"\n");
+    let mut c = small_config();
+    c.evaluation.policies = entrobot_lab::EvaluatedPolicies::Checkpoints;
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("r");
+    write_reproduction(&dir, &reproduce(&c, 0), invocation()).unwrap();
+    let r = ReproduceDir::read(&dir).unwrap();
+    assert_eq!(r.policies.last().unwrap().moves, 0);
+    assert_eq!(r.learning.moves, 200);
+}
+
+/// Found by `configuration_keys_set_to_extremes_are_refused_or_run_finite` (a longer run):
+/// `world.forward_noise_max = 1e308` is accepted and its `summary.csv` then holds
+/// `total_reward_ci95 = inf`, which the reader refuses (issue 13, item 9). The ranges of the
+/// configuration's keys are another change's (`crates/lab/src/config`); this test is to run
+/// once they are in.
+#[test]
+#[ignore = "issue 13 item 9: needs the documented ranges of the configuration keys"]
+fn regression_an_extreme_noise_is_refused_or_runs_finite() {
+    check_config_text("world.forward_noise_max = 1e308\n");
 }

@@ -6,7 +6,8 @@
 //! line prints every error as one line with control characters escaped.)
 //!
 //! `cargo test` runs a bounded number of cases (well under a second); a longer run sets the
-//! case count with `ENTROBOT_FUZZ_CASES`:
+//! case count with `ENTROBOT_FUZZ_CASES` (new inputs each run; `ENTROBOT_FUZZ_SEED=N`
+//! repeats one):
 //!
 //! ```text
 //! ENTROBOT_FUZZ_CASES=200000 cargo test --release -p entrobot-sim --test fuzz_policy_specs
@@ -14,15 +15,25 @@
 
 use entrobot_sim::{Policy, SensorState};
 use proptest::prelude::*;
-use proptest::test_runner::Config as ProptestConfig;
+use proptest::test_runner::{Config as ProptestConfig, RngSeed};
 
 fn cases(default: u32) -> ProptestConfig {
-    let n = std::env::var("ENTROBOT_FUZZ_CASES")
-        .ok()
-        .and_then(|v| v.trim().parse().ok())
-        .unwrap_or(default);
+    let env = |k: &str| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.trim().parse::<u64>().ok())
+    };
+    let long = env("ENTROBOT_FUZZ_CASES");
     ProptestConfig {
-        cases: n,
+        cases: long.map_or(default, |n| n.min(u32::MAX as u64) as u32),
+        // The bounded run of `cargo test` is the same every time; a longer run draws new
+        // inputs unless `ENTROBOT_FUZZ_SEED` fixes them.
+        rng_seed: match (env("ENTROBOT_FUZZ_SEED"), long) {
+            (Some(seed), _) => RngSeed::Fixed(seed),
+            (None, Some(_)) => RngSeed::Random,
+            (None, None) => RngSeed::Fixed(0x656e_7472_6f62_6f74),
+        },
+        // Crashes are kept as named regression tests, not in files beside the tests.
         failure_persistence: None,
         ..ProptestConfig::default()
     }

@@ -116,6 +116,33 @@ fn an_undamaged_copy_is_accepted() {
 }
 
 #[test]
+fn a_checkpoints_evaluation_is_reported() {
+    // The shipped learners' base: the policies are checkpoints (the last with T = 0), and
+    // learning.csv numbers the history's policies.
+    let tmp = tempfile::tempdir().unwrap();
+    let dir = tmp.path().join("ck");
+    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/learners-base.toml");
+    let out = entrobot()
+        .args(["reproduce", "--runs", "2", "--config"])
+        .arg(&config)
+        .arg("--out")
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let out = entrobot().arg("report").arg(&dir).output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
 fn a_manifest_whose_configuration_config_would_refuse_is_refused() {
     report_refuses(
         "manifest.json",

@@ -13,10 +13,10 @@ use super::reproduce::{
     ReproduceManifest, ReproduceRows, RunRow, SUFFIXES, SUMMARY, SummaryRow, TRAJECTORIES,
 };
 use super::table::{ReadError, ReadProblem, Table, read_json, read_text};
-use crate::ConfigError;
 use crate::comparison::Comparison;
 use crate::findings::Finding;
 use crate::measures::{Measure, SequenceMeasure};
+use crate::{ConfigError, EvaluatedPolicies};
 
 /// What the report keeps of `learning.csv`, which can hold millions of moves: the file is
 /// validated record by record when the directory is read, and its moves are streamed again
@@ -63,7 +63,7 @@ impl ReproduceDir {
         let manifest = read_manifest(&dir.join(MANIFEST))?;
         let policies = read_policies(&dir.join(POLICIES))?;
         let mut state_counts = [0u64; 16];
-        let moves = stream_learning(&dir.join(LEARNING), &policies, |m| {
+        let moves = stream_learning(&dir.join(LEARNING), &policies, history(&manifest), |m| {
             state_counts[m.state as usize] += 1;
         })?;
         let trajectories = read_trajectories(
@@ -120,7 +120,7 @@ impl ReproduceDir {
     /// as [`ReproduceDir::read`] did (it may have changed since).
     pub fn learning_moves(&self, mut each: impl FnMut(&Move)) -> Result<(), ReadError> {
         let path = self.dir.join(LEARNING);
-        let n = stream_learning(&path, &self.policies, |m| each(m))?;
+        let n = stream_learning(&path, &self.policies, history(&self.manifest), |m| each(m))?;
         if n != self.learning.moves {
             return Err(ReadError::new(
                 &path,
@@ -159,6 +159,14 @@ impl ReproduceDir {
             .iter()
             .all(|s| s.measures.iter().all(|e| e.ci95.is_none()))
     }
+}
+
+/// Whether the policies of `policies.csv` are the learning history (then `learning.csv`'s
+/// policy column numbers them); with `evaluation.policies = "checkpoints"` they are the
+/// checkpoints, and `learning.csv` numbers the history's policies, which the directory does
+/// not list.
+fn history(manifest: &ReproduceManifest) -> bool {
+    manifest.config.evaluation.policies == EvaluatedPolicies::History
 }
 
 /// `manifest.json`: a reproduction's (a study's or sweep's is refused with where its pages
@@ -257,14 +265,6 @@ fn read_policies(path: &Path) -> Result<Vec<PolicyRow>, ReadError> {
                     row.first_move,
                     starts.map_or("past 2^64".to_string(), |s| s.to_string())
                 )),
-            ));
-        }
-        if row.moves == 0 {
-            return Err(t.err(
-                *line,
-                ReadProblem::Inconsistent(
-                    "column `T`: 0 moves (a policy is in effect for at least one)".into(),
-                ),
             ));
         }
         out.push(row);

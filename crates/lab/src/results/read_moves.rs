@@ -112,19 +112,23 @@ impl MoveColumns {
 }
 
 /// Streams `learning.csv` to `each`, record by record, checking each move as the writer
-/// wrote it: `t` runs 0, 1, 2, …; its policy is the one of `policies` in effect at `t`
-/// (`first_move ≤ t < first_move + T`); the file ends where the last policy does (its
-/// length is the sum of `T`). Returns the number of moves.
+/// wrote it: `t` runs 0, 1, 2, …; the file ends where the last policy does (its length is
+/// the sum of `T`); when `policies` are the learning history (`history`), each move's
+/// policy is the one in effect at `t` (`first_move ≤ t < first_move + T`), else (the
+/// checkpoints' policies) a policy number of `policies.csv`, never decreasing. Returns the
+/// number of moves.
 pub(super) fn stream_learning(
     path: &Path,
     policies: &[PolicyRow],
+    history: bool,
     mut each: impl FnMut(&Move),
 ) -> Result<u64, ReadError> {
     let mut rows = Table::stream(path)?;
     let cols = MoveColumns::of(&rows.table, true)?;
-    let total: u64 = policies.iter().map(|p| p.moves).sum();
+    let total: u64 = policies.iter().fold(0u64, |a, p| a.saturating_add(p.moves));
     let mut n = 0u64;
     let mut current = 0usize;
+    let mut previous = 0u32;
     let mut last_line = 1u64;
     while let Some((line, t, rec)) = rows.next()? {
         let m = cols.parse(t, line, rec)?;
@@ -139,7 +143,9 @@ pub(super) fn stream_learning(
             ));
         }
         while current < policies.len()
-            && n >= policies[current].first_move + policies[current].moves
+            && n >= policies[current]
+                .first_move
+                .saturating_add(policies[current].moves)
         {
             current += 1;
         }
@@ -151,7 +157,19 @@ pub(super) fn stream_learning(
                 )),
             ));
         };
-        if m.policy != p.number {
+        if !history {
+            // The history's policies: numbered from 1, never decreasing.
+            if m.policy == 0 || m.policy < previous {
+                return Err(t.err(
+                    line,
+                    ReadProblem::Inconsistent(format!(
+                        "column `policy`: {} after policy {previous} (the history's policies, from 1, never decrease)",
+                        m.policy
+                    )),
+                ));
+            }
+            previous = m.policy;
+        } else if m.policy != p.number {
             return Err(t.err(
                 line,
                 ReadProblem::Inconsistent(format!(
