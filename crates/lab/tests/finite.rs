@@ -153,18 +153,8 @@ proptest! {
             }
         }
         // Its files are written and read back (an infinite value was refused reading back
-        // summary.csv). Not yet with checkpoints: a short trial whose history has more
-        // policies than it has checkpoints writes a learning.csv whose policy numbers
-        // policies.csv (the checkpoints) lacks, and the read-back refuses it — a results
-        // schema bug outside the ranges, left to the results module.
-        // Nor with runs of 2 to 4 moves: their undefined block entropies are written to
-        // summary.csv as NaN, which its reader refuses (a results bug: `reproduce` then
-        // refuses its own output, exit 2).
-        if config.evaluation.policies == EvaluatedPolicies::Checkpoints
-            || (2..=u64::from(entrobot_lab::measures::MAX_BLOCK)).contains(&config.evaluation.moves)
-        {
-            return Ok(());
-        }
+        // summary.csv; so were the NaN block entropies of runs under 4 moves and the
+        // learning.csv of a short trial evaluated at checkpoints).
         let tmp = tempfile::tempdir().unwrap();
         let dir = tmp.path().join("out");
         let mut tx = Transaction::whole(&dir, false).unwrap();

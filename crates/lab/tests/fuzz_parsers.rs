@@ -712,10 +712,8 @@ fn regression_a_checkpoints_evaluation_reads_back() {
 /// Found by `configuration_keys_set_to_extremes_are_refused_or_run_finite` (a longer run):
 /// `world.forward_noise_max = 1e308` is accepted and its `summary.csv` then holds
 /// `total_reward_ci95 = inf`, which the reader refuses (issue 13, item 9). The ranges of the
-/// configuration's keys are another change's (`crates/lab/src/config`); this test is to run
-/// once they are in.
+/// configuration's keys (`crates/lab/src/config`) now refuse it.
 #[test]
-#[ignore = "issue 13 item 9: needs the documented ranges of the configuration keys"]
 fn regression_an_extreme_noise_is_refused_or_runs_finite() {
     check_config_text("world.forward_noise_max = 1e308\n");
 }
