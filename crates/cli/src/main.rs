@@ -183,6 +183,27 @@ struct AnalyzeArgs {
     /// default: all; `-` may stand for `_`).
     #[arg(long, value_name = "NAME", value_delimiter = ',', value_parser = parse_estimator)]
     estimator: Vec<Estimator>,
+    /// Also the relative entropy D(P||Q) and cross entropy H(P,Q) of each ordered pair a->b:
+    /// P the distribution of a's labels, Q of b's (labels matched by name; inf when b never
+    /// shows a label a shows).
+    #[arg(long)]
+    divergence: bool,
+    /// A condition column (repeat for several): also the transfer entropy a->b given the
+    /// conditions (each taken at t-1), for each ordered pair of the other columns.
+    #[arg(long = "condition", value_name = "NAME")]
+    conditions: Vec<String>,
+    /// Also the predictive information I(past; future) of each column, with a past block of
+    /// P symbols [default with --future: --history].
+    #[arg(long, value_name = "P", value_parser = parse_history, allow_negative_numbers = true)]
+    past: Option<u64>,
+    /// The future block of the predictive information: F symbols [default with --past:
+    /// --history].
+    #[arg(long, value_name = "F", value_parser = parse_history, allow_negative_numbers = true)]
+    future: Option<u64>,
+    /// Also the integration (multi-information) of the analysed columns, 2 to 12 of them, and
+    /// the evidence of integration of each row over every partitioning of them.
+    #[arg(long)]
+    integration: bool,
     #[command(flatten)]
     json: JsonFlag,
 }
@@ -216,6 +237,16 @@ fn cmd_analyze(a: AnalyzeArgs, out: &mut dyn Write) -> Result<()> {
         max_block: a.block,
         history: a.history as usize,
         estimators: a.estimator,
+        divergence: a.divergence,
+        conditions: a.conditions,
+        predictive: match (a.past, a.future) {
+            (None, None) => None,
+            (p, f) => Some((
+                p.unwrap_or(a.history) as usize,
+                f.unwrap_or(a.history) as usize,
+            )),
+        },
+        integration: a.integration,
     };
     let r = analysis::analyze_file(&a.file, &opts)?;
     let file = a.file.display().to_string();

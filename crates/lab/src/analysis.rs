@@ -6,11 +6,15 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use entrobot_info::{self as info, Ensemble, Estimator, SymbolMap};
+use entrobot_info::{self as info, Estimator, SymbolMap};
 use serde::Serialize;
 
+mod extended;
 mod sampling;
+mod text;
 
+use extended::ensemble;
+pub use extended::{IntegrationReport, Predictive};
 use sampling::{Column, Continuity, continuity, plan_spaces};
 pub use sampling::{
     DISTINCT_FRACTION, MAX_LABELS, MIN_DISTINCT_CONTINUOUS, MIN_OBSERVATIONS_PER_STATE, Sampling,
@@ -31,6 +35,15 @@ pub struct AnalysisOptions {
     pub history: usize,
     /// The entropy estimators to report (every one when empty).
     pub estimators: Vec<Estimator>,
+    /// Relative and cross entropy of the label distributions of every ordered pair.
+    pub divergence: bool,
+    /// Condition columns of a conditional transfer entropy for every ordered pair of the
+    /// other columns (none: no conditional TE).
+    pub conditions: Vec<String>,
+    /// `(past, future)` lengths of a predictive information of every column.
+    pub predictive: Option<(usize, usize)>,
+    /// Integration and evidence of integration of the analysed columns.
+    pub integration: bool,
 }
 
 impl Default for AnalysisOptions {
@@ -41,6 +54,10 @@ impl Default for AnalysisOptions {
             max_block: 4,
             history: 1,
             estimators: Vec::new(),
+            divergence: false,
+            conditions: Vec::new(),
+            predictive: None,
+            integration: false,
         }
     }
 }
@@ -84,6 +101,9 @@ pub struct ColumnReport {
     pub active_information: f64,
     /// `I(past k; future k)`.
     pub excess_entropy: f64,
+    /// `I(past; future)` with the lengths asked for (`--past`, `--future`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub predictive_information: Option<Predictive>,
     /// The measures above estimated from too few observations for their joint alphabet
     /// (see [`MIN_OBSERVATIONS_PER_STATE`]), by key; `block_entropy` has one entry per block
     /// length (`None`: enough observations).
@@ -99,6 +119,17 @@ pub struct PairReport {
     pub conditional_entropy: f64,
     /// Transfer entropy from `a` to `b` with target history `k`.
     pub transfer_entropy: f64,
+    /// `D(P ‖ Q)` of the label distributions, `P` of `a`, `Q` of `b` (`--divergence`); `+∞`
+    /// (JSON `null`) when `b` never shows a label `a` shows.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub relative_entropy: Option<f64>,
+    /// Cross entropy `H(P, Q) = −Σ P log2 Q` of the same distributions; `+∞` likewise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cross_entropy: Option<f64>,
+    /// Transfer entropy from `a` to `b` given the condition columns (`--condition`), for
+    /// pairs of which neither column is a condition.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub conditional_transfer_entropy: Option<f64>,
     /// The measures above estimated from too few observations for their joint alphabet, by
     /// key.
     pub undersampled: BTreeMap<&'static str, Sampling>,
@@ -119,6 +150,10 @@ pub struct Analysis {
     pub pairs: BTreeMap<String, PairReport>,
     /// Columns left out because they hold continuous numbers, not labels.
     pub skipped: Vec<String>,
+    /// The condition columns of the conditional transfer entropies.
+    pub conditions: Vec<String>,
+    /// The integration of the analysed columns (`--integration`).
+    pub integration: Option<IntegrationReport>,
     /// Column order as analysed (the maps above are sorted by name).
     pub order: Vec<String>,
 }
@@ -195,6 +230,14 @@ pub enum AnalysisError {
     NoLabels {
         /// The file.
         file: String,
+    },
+    /// A measure of several columns asked for with too few columns, or too many.
+    #[error("{file}: {what}")]
+    ColumnCount {
+        /// The file.
+        file: String,
+        /// Which measure, and the columns it has.
+        what: String,
     },
     /// A measure the information toolkit refused (a joint space too large, say).
     #[error("{file}: {columns}: {error}")]
@@ -325,30 +368,89 @@ pub fn analyze_bytes(
     if chosen.is_empty() {
         return Err(AnalysisError::NoLabels { file: file.into() });
     }
-    let symbols: Vec<Column> = chosen
+    // The condition columns: columns of labels, analysed or not (refused as --column's are).
+    let mut condition_index = Vec::new();
+    for name in &opts.conditions {
+        let i = index(name)?;
+        if let Some(Continuity::Distinct(why)) = continuity(&cells[i], &groups) {
+            return Err(AnalysisError::Continuous {
+                file: file.into(),
+                name: name.clone(),
+                why,
+            });
+        }
+        if !condition_index.contains(&i) {
+            condition_index.push(i);
+        }
+    }
+    let count_error = |what: String| AnalysisError::ColumnCount {
+        file: file.into(),
+        what,
+    };
+    let free = chosen
         .iter()
-        .map(|&i| {
-            let mut map = SymbolMap::new();
-            let all = map.encode_all(cells[i].iter());
-            let runs = groups
-                .iter()
-                .map(|g| g.iter().map(|&row| all[row]).collect())
-                .collect();
-            (header[i].clone(), map.labels().to_vec(), runs)
-        })
-        .collect();
+        .filter(|i| !condition_index.contains(i))
+        .count();
+    if !condition_index.is_empty() && free < 2 {
+        return Err(count_error(format!(
+            "--condition needs two analysed columns besides the conditions; there are {free}"
+        )));
+    }
+    if opts.integration && !(2..=info::INTEGRATION_MAX_VARIABLES).contains(&chosen.len()) {
+        return Err(count_error(format!(
+            "--integration takes 2 to {} columns (its evidence visits every partitioning of them); there are {}",
+            info::INTEGRATION_MAX_VARIABLES,
+            chosen.len()
+        )));
+    }
+    let encode = |&i: &usize| -> Column {
+        let mut map = SymbolMap::new();
+        let all = map.encode_all(cells[i].iter());
+        let runs = groups
+            .iter()
+            .map(|g| g.iter().map(|&row| all[row]).collect())
+            .collect();
+        (header[i].clone(), map.labels().to_vec(), runs)
+    };
+    let symbols: Vec<Column> = chosen.iter().map(encode).collect();
+    let conditions: Vec<Column> = condition_index.iter().map(encode).collect();
     drop(cells);
 
     let k = opts.history;
     let lengths: Vec<u64> = groups.iter().map(|g| g.len() as u64).collect();
     // Every joint space first: an impossible one is refused before anything is counted.
-    let plans = plan_spaces(&symbols, opts.max_block, k, &lengths).map_err(|too_large| {
-        AnalysisError::Measure {
-            file: file.into(),
-            columns: too_large.0,
-            error: info::InfoError::StateSpaceTooLarge,
-        }
-    })?;
+    let too_large = |too_large: sampling::TooLarge| AnalysisError::Measure {
+        file: file.into(),
+        columns: too_large.0,
+        error: info::InfoError::StateSpaceTooLarge,
+    };
+    let plans = plan_spaces(&symbols, opts.max_block, k, &lengths).map_err(too_large)?;
+    let predictive_plans = match opts.predictive {
+        Some((past, future)) => symbols
+            .iter()
+            .map(|c| extended::predictive_sampling(c, past, future, &lengths).map(Some))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(too_large)?,
+        None => vec![None; symbols.len()],
+    };
+    let is_condition = |a: usize| condition_index.contains(&chosen[a]);
+    let conditional_plans = plans
+        .pairs
+        .iter()
+        .map(|(_, (a, b), _)| {
+            if conditions.is_empty() || is_condition(*a) || is_condition(*b) {
+                return Ok(None);
+            }
+            let (ca, cb) = (&symbols[*a], &symbols[*b]);
+            extended::conditional_te_sampling(ca, cb, &conditions, k, &lengths).map(Some)
+        })
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(too_large)?;
+    let integration_plan = if opts.integration {
+        Some(extended::integration_sampling(&symbols, &lengths).map_err(too_large)?)
+    } else {
+        None
+    };
 
     let estimators = if opts.estimators.is_empty() {
         Estimator::ALL.to_vec()
@@ -356,7 +458,9 @@ pub fn analyze_bytes(
         opts.estimators.clone()
     };
     let mut columns = BTreeMap::new();
-    for ((name, labels, runs), plan) in symbols.iter().zip(&plans.columns) {
+    for (((name, labels, runs), plan), predictive) in
+        symbols.iter().zip(&plans.columns).zip(&predictive_plans)
+    {
         let x = ensemble(runs);
         let m = |error| AnalysisError::Measure {
             file: file.into(),
@@ -368,6 +472,16 @@ pub fn analyze_bytes(
             .iter()
             .map(|&e| (estimator_name(e), e.estimate(&counts)))
             .collect();
+        let mut undersampled = plan.undersampled();
+        let predictive_information = match (opts.predictive, predictive) {
+            (Some((past, future)), Some(s)) => {
+                if s.is_undersampled() {
+                    undersampled.insert("predictive_information", Undersampled::One(*s));
+                }
+                Some(extended::predictive(&x, past, future).map_err(m)?)
+            }
+            _ => None,
+        };
         columns.insert(
             name.clone(),
             ColumnReport {
@@ -378,12 +492,13 @@ pub fn analyze_bytes(
                 entropy_rate: info::entropy_rate(&x, k).map_err(m)?,
                 active_information: info::active_information(&x, k).map_err(m)?,
                 excess_entropy: info::excess_entropy(&x, k).map_err(m)?,
-                undersampled: plan.undersampled(),
+                predictive_information,
+                undersampled,
             },
         );
     }
     let mut pairs = BTreeMap::new();
-    for (key, (a, b), plan) in &plans.pairs {
+    for ((key, (a, b), plan), conditional) in plans.pairs.iter().zip(&conditional_plans) {
         let ((_, _, ra), (_, _, rb)) = (&symbols[*a], &symbols[*b]);
         let (xa, xb) = (ensemble(ra), ensemble(rb));
         let m = |error| AnalysisError::Measure {
@@ -391,20 +506,51 @@ pub fn analyze_bytes(
             columns: format!("columns `{}` -> `{}`", symbols[*a].0, symbols[*b].0),
             error,
         };
+        let (relative_entropy, cross_entropy) = if opts.divergence {
+            let (d, h) = extended::divergence(&symbols[*a], &symbols[*b]).map_err(m)?;
+            (Some(d), Some(h))
+        } else {
+            (None, None)
+        };
+        let mut undersampled: BTreeMap<&'static str, Sampling> = plan
+            .iter()
+            .filter(|(_, s)| s.is_undersampled())
+            .map(|&(key, s)| (key, s))
+            .collect();
+        let conditional_transfer_entropy = match conditional {
+            Some(s) => {
+                if s.is_undersampled() {
+                    undersampled.insert("conditional_transfer_entropy", *s);
+                }
+                let (ca, cb) = (&symbols[*a], &symbols[*b]);
+                Some(extended::conditional_te(ca, cb, &conditions, k).map_err(m)?)
+            }
+            None => None,
+        };
         pairs.insert(
             key.clone(),
             PairReport {
                 mutual_information: info::mutual_information(&xa, &xb).map_err(m)?,
                 conditional_entropy: info::conditional_entropy(&xb, &xa).map_err(m)?,
                 transfer_entropy: info::transfer_entropy(&xa, &xb, k).map_err(m)?,
-                undersampled: plan
-                    .iter()
-                    .filter(|(_, s)| s.is_undersampled())
-                    .map(|&(key, s)| (key, s))
-                    .collect(),
+                relative_entropy,
+                cross_entropy,
+                conditional_transfer_entropy,
+                undersampled,
             },
         );
     }
+    let integration =
+        match integration_plan {
+            Some(s) => Some(extended::integration(&symbols, s).map_err(|error| {
+                AnalysisError::Measure {
+                    file: file.into(),
+                    columns: format!("columns {}", extended::names(&symbols)),
+                    error,
+                }
+            })?),
+            None => None,
+        };
     Ok(Analysis {
         rows,
         runs: groups.len(),
@@ -412,129 +558,10 @@ pub fn analyze_bytes(
         columns,
         pairs,
         skipped,
+        conditions: conditions.iter().map(|c| c.0.clone()).collect(),
+        integration,
         order: symbols.iter().map(|(n, _, _)| n.clone()).collect(),
     })
-}
-
-impl Analysis {
-    /// `entrobot analyze`'s text for the file named `file`: every value in bits, four
-    /// decimals; a value estimated from fewer than [`MIN_OBSERVATIONS_PER_STATE`]
-    /// observations per joint state is marked `*` and counted in a closing note.
-    pub fn text(&self, file: &str) -> String {
-        use std::fmt::Write as _;
-        let mut s = String::new();
-        let _ = writeln!(
-            s,
-            "{file}: {} rows, {} run(s); history k = {}; every value in bits",
-            self.rows, self.runs, self.history
-        );
-        if !self.skipped.is_empty() {
-            let _ = writeln!(s, "skipped (continuous): {}", self.skipped.join(", "));
-        }
-        let mark = |flag: Option<&Sampling>| match flag {
-            Some(f) => format!(
-                "*  ({} joint states, {} observations)",
-                f.joint_states, f.observations
-            ),
-            None => String::new(),
-        };
-        for name in &self.order {
-            let c = &self.columns[name];
-            let one = |key: &str| match c.undersampled.get(key) {
-                Some(Undersampled::One(f)) => Some(*f),
-                _ => None,
-            };
-            let _ = writeln!(s, "\n{name} ({} labels)", c.alphabet);
-            let est: Vec<String> = c
-                .entropy
-                .iter()
-                .map(|(k, v)| format!("{k} {v:.4}"))
-                .collect();
-            let _ = writeln!(
-                s,
-                "  H            {}{}",
-                est.join(", "),
-                mark(one("entropy").as_ref())
-            );
-            let blocks_flags = match c.undersampled.get("block_entropy") {
-                Some(Undersampled::Blocks(b)) => b.clone(),
-                _ => Vec::new(),
-            };
-            let blocks: Vec<String> = c
-                .block_entropy
-                .iter()
-                .enumerate()
-                .map(|(i, v)| {
-                    let star = blocks_flags.get(i).is_some_and(Option::is_some);
-                    format!("{v:.4}{}", if star { "*" } else { "" })
-                })
-                .collect();
-            let _ = writeln!(
-                s,
-                "  H(1..{})      {}",
-                c.block_entropy.len(),
-                blocks.join(" ")
-            );
-            let _ = writeln!(
-                s,
-                "  entropy rate {:.4}{}",
-                c.entropy_rate,
-                mark(one("entropy_rate").as_ref())
-            );
-            let _ = writeln!(
-                s,
-                "  active info  {:.4}{}",
-                c.active_information,
-                mark(one("active_information").as_ref())
-            );
-            let _ = writeln!(
-                s,
-                "  excess       {:.4}{}",
-                c.excess_entropy,
-                mark(one("excess_entropy").as_ref())
-            );
-        }
-        if !self.pairs.is_empty() {
-            let w = self
-                .pairs
-                .keys()
-                .map(|k| k.chars().count())
-                .max()
-                .unwrap_or(0)
-                .max(11);
-            let _ = writeln!(s, "\n{:<w$} I(a;b)    H(b|a)    TE(a->b)", "pair");
-            for (name, p) in &self.pairs {
-                let cell = |key: &str, v: f64| {
-                    let star = if p.undersampled.contains_key(key) {
-                        "*"
-                    } else {
-                        " "
-                    };
-                    format!("{v:.4}{star}")
-                };
-                let _ = writeln!(
-                    s,
-                    "{name:<w$} {}   {}   {}",
-                    cell("mutual_information", p.mutual_information),
-                    cell("conditional_entropy", p.conditional_entropy),
-                    cell("transfer_entropy", p.transfer_entropy)
-                );
-            }
-        }
-        if self.columns.values().any(|c| !c.undersampled.is_empty())
-            || self.pairs.values().any(|p| !p.undersampled.is_empty())
-        {
-            let _ = writeln!(
-                s,
-                "\n* undersampled: fewer than {MIN_OBSERVATIONS_PER_STATE} observations per joint state (the product of the variables' alphabets); such values are biased (entropies low, informations high)"
-            );
-        }
-        s
-    }
-}
-
-fn ensemble(runs: &[Vec<u32>]) -> Ensemble<'_, u32> {
-    Ensemble::new(runs.iter().map(Vec::as_slice).collect())
 }
 
 fn csv_error(file: &str, e: &csv::Error) -> AnalysisError {

@@ -132,9 +132,8 @@ pub fn analysis_document(file: &str, r: &Analysis) -> Value {
         .columns
         .iter()
         .map(|(name, c)| {
-            (
-                name.clone(),
-                json!({
+            (name.clone(), {
+                let mut o = json!({
                     "alphabet": c.alphabet,
                     "entropy": c.entropy,
                     "block_entropy": c.block_entropy,
@@ -142,11 +141,16 @@ pub fn analysis_document(file: &str, r: &Analysis) -> Value {
                     "active_information": c.active_information,
                     "excess_entropy": c.excess_entropy,
                     "undersampled": c.undersampled,
-                }),
-            )
+                });
+                // Asked for with --past/--future only.
+                if let Some(p) = &c.predictive_information {
+                    o["predictive_information"] = json!(p);
+                }
+                o
+            })
         })
         .collect();
-    json!({
+    let mut doc = json!({
         "file": file,
         "rows": r.rows,
         "runs": r.runs,
@@ -154,5 +158,13 @@ pub fn analysis_document(file: &str, r: &Analysis) -> Value {
         "columns": columns,
         "pairs": r.pairs,
         "skipped": r.skipped,
-    })
+    });
+    // Asked for with --condition and --integration only.
+    if !r.conditions.is_empty() {
+        doc["conditions"] = json!(r.conditions);
+    }
+    if let Some(g) = &r.integration {
+        doc["integration"] = json!(g);
+    }
+    doc
 }

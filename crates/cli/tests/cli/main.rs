@@ -1,6 +1,7 @@
 //! End-to-end tests of the `entrobot` binary.
 
 mod analyze;
+mod analyze_more;
 mod answer;
 mod bad_input;
 mod commands;
