@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use entrobot_sim::lanes::{LANES, LaneRun, rollout_lanes, rollout_lanes_tally};
+use entrobot_sim::lanes::{LANES, LaneRun, LaneTallier, rollout_lanes};
 use entrobot_sim::{
     AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
     RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
@@ -246,20 +246,38 @@ pub fn evaluate_and_record(
         }
     };
     if !sequences && !trajectories {
-        // Counts and totals only: tallied inside the lane loop, no call per move.
-        let counts: Vec<RunCounts> = items
+        // Counts and totals only: tallied inside the lane loop (no call per move), each run
+        // reduced at once to its measures and state counts; one tallier per rayon job.
+        let batches: Vec<Vec<(RunMeasures, [u64; SensorState::COUNT])>> = items
             .par_chunks(LANES)
-            .flat_map_iter(|chunk| {
-                let mut counts = Vec::with_capacity(chunk.len());
-                rollout_lanes_tally(&world, chunk, moves, RunCounts::tally_bin, |_, t| {
-                    counts.push(RunCounts::from_tally(t))
-                });
-                counts
-            })
+            .map_init(
+                || LaneTallier::new(&world),
+                |tallier, chunk| {
+                    let mut out = Vec::with_capacity(chunk.len());
+                    tallier.run(chunk, moves, RunCounts::tally_bin, |_, t| {
+                        let counts = RunCounts::from_tally(t);
+                        out.push((counts.measures(), counts.states()));
+                    });
+                    out
+                },
+            )
             .collect();
-        let evaluations = counts
+        let per_run: Vec<_> = batches.into_iter().flatten().collect();
+        let evaluations = per_run
             .chunks(runs as usize)
-            .map(policy_evaluation)
+            .map(|chunk| {
+                let mut state_counts = [0u64; SensorState::COUNT];
+                for (_, states) in chunk {
+                    for (t, x) in state_counts.iter_mut().zip(states) {
+                        *t += x;
+                    }
+                }
+                PolicyEvaluation {
+                    runs: chunk.iter().map(|(m, _)| *m).collect(),
+                    sequences: Vec::new(),
+                    state_counts,
+                }
+            })
             .collect();
         return (evaluations, vec![Vec::new(); policies.len()]);
     }

@@ -39,14 +39,21 @@ impl RewardBinning {
     /// to know every binning's counts.
     #[inline(always)]
     pub(crate) fn finest_bin(r: f64) -> usize {
+        // ⌈r⌉ without a libm call or a float-to-integer conversion, so that a loop over the
+        // lanes of the evaluation kernel vectorises: adding 2^52 rounds `r` (here at most 9)
+        // to the nearest integer `n`, kept in the low bits of the sum; `⌈r⌉` is `n`, or
+        // `n + 1` where `n < r`. Every input gets the truncating ceiling's bin (a test
+        // compares them).
+        const TWO_52: f64 = 4_503_599_627_370_496.0;
+        let m = r + TWO_52;
+        let n = m - TWO_52;
+        let ceil = (m.to_bits() & 15) as usize + (n < r) as usize;
         if r <= 0.0 {
             0
         } else if r > 9.0 {
             10
         } else {
-            // ⌈r⌉ without a libm call: truncate, then step up unless r is an integer.
-            let k = r as usize;
-            k + (r > k as f64) as usize
+            ceil
         }
     }
 
@@ -348,7 +355,13 @@ impl RunCounts {
 
     /// How often each action was taken.
     pub fn actions(&self) -> [u64; Action::COUNT] {
-        std::array::from_fn(|a| self.pairs.iter().skip(a).step_by(Action::COUNT).sum())
+        let mut out = [0; Action::COUNT];
+        for row in self.pairs.chunks_exact(Action::COUNT) {
+            for (o, &n) in out.iter_mut().zip(row) {
+                *o += n;
+            }
+        }
+        out
     }
 
     /// How often a reward fell in each bin of `binning` (the first `binning.bins()` entries;
@@ -416,6 +429,48 @@ pub fn predict(policy: &Policy, visited: &[bool]) -> Prediction {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The R2 bin as first written: truncate, then step up unless `r` is an integer.
+    fn ceil_bin(r: f64) -> usize {
+        if r <= 0.0 {
+            0
+        } else if r > 9.0 {
+            10
+        } else {
+            let k = r as usize;
+            k + (r > k as f64) as usize
+        }
+    }
+
+    #[test]
+    fn finest_bin_equals_the_truncating_ceiling() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            f64::MIN_POSITIVE,
+            5e-324,
+            -1.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+        ];
+        for k in 0..=11 {
+            let k = k as f64;
+            values.extend([k, k.next_up(), k.next_down(), k + 0.5, k - 0.5, k + 1e-9]);
+        }
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for _ in 0..200_000 {
+            // xorshift: rewards in [0, 12) at every scale of the fraction.
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            values.push((x >> 11) as f64 / (1u64 << 53) as f64 * 12.0);
+        }
+        for r in values {
+            assert_eq!(RewardBinning::finest_bin(r), ceil_bin(r), "r = {r:e}");
+        }
+    }
 
     #[test]
     fn binnings_by_hand() {

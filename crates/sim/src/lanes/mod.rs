@@ -193,10 +193,46 @@ pub struct RunTally {
 /// The most reward bins [`rollout_lanes_tally`] counts.
 pub const TALLY_BINS: usize = 16;
 
-/// Per-lane tallies of a batch, each lane's already in the form it is reported in.
+/// Moves a batch's tally buffers (as one code per lane and move) before counting them.
+const CODE_MOVES: usize = 64;
+
+/// Per-lane tallies of a batch. The totals are added up side by side (a vector add per
+/// move); the pair and bin of each lane's move are kept as one code (`pair * 16 + bin`) for
+/// up to [`CODE_MOVES`] moves, then counted into each lane's [`RunTally`] in one tight loop
+/// (cheaper than moving every index out of the vector registers to count it at once).
 #[derive(Clone)]
 struct Tallies {
     runs: [RunTally; LANES],
+    totals: [f64; LANES],
+    codes: [[u16; LANES]; CODE_MOVES],
+    buffered: usize,
+}
+
+impl Tallies {
+    fn reset(&mut self) {
+        self.runs.fill(EMPTY_TALLY);
+        self.totals = [0.0; LANES];
+        self.buffered = 0;
+    }
+
+    /// Counts the buffered codes into the runs' tallies.
+    fn count(&mut self) {
+        for codes in &self.codes[..self.buffered] {
+            for (run, &code) in self.runs.iter_mut().zip(codes) {
+                run.pairs[(code >> 4) as usize] += 1;
+                run.bins[(code & 15) as usize] += 1;
+            }
+        }
+        self.buffered = 0;
+    }
+
+    /// Counts what is buffered and puts the totals into the runs' tallies.
+    fn finish(&mut self) {
+        self.count();
+        for (run, &total) in self.runs.iter_mut().zip(&self.totals) {
+            run.total_reward = total;
+        }
+    }
 }
 
 /// A tally of no moves.
@@ -209,7 +245,8 @@ const EMPTY_TALLY: RunTally = RunTally {
 /// Runs every run of `runs` like [`rollout_lanes`], but instead of reporting each move adds
 /// up each run's state-action pair counts, reward bins (`bin(reward)`, which must be below
 /// [`TALLY_BINS`]; larger values count in the last bin) and total reward inside the lane
-/// loop, then calls `each(i, tally)` once per run `i` of `runs`, in order.
+/// loop, then calls `each(i, tally)` once per run `i` of `runs`, in order. (A caller with
+/// many small slices of runs keeps a [`LaneTallier`] instead, to set the lanes up once.)
 ///
 /// # Panics
 ///
@@ -219,26 +256,59 @@ pub fn rollout_lanes_tally(
     runs: &[LaneRun<'_>],
     moves: u64,
     bin: impl Fn(f64) -> usize,
-    mut each: impl FnMut(usize, &RunTally),
+    each: impl FnMut(usize, &RunTally),
 ) {
-    let setup = Setup::new(Isa::detect(), world);
-    let mut lanes = setup.fresh.clone();
-    let mut tallies = Box::new(Tallies {
-        runs: [EMPTY_TALLY; LANES],
-    });
-    for (b, batch) in runs.chunks(LANES).enumerate() {
-        setup.load(&mut lanes, batch);
-        tallies.runs.fill(EMPTY_TALLY);
-        setup.run(
-            &mut lanes,
-            moves,
-            &mut Tallier {
-                tallies: &mut tallies,
-                bin: &bin,
-            },
-        );
-        for (i, tally) in tallies.runs[..batch.len()].iter().enumerate() {
-            each(b * LANES + i, tally);
+    LaneTallier::new(world).run(runs, moves, bin, each)
+}
+
+/// [`rollout_lanes_tally`] with its lanes and tallies set up once for a world and reused by
+/// every call of [`LaneTallier::run`] (one per thread, say), on the widest instruction set
+/// of this CPU.
+pub struct LaneTallier {
+    setup: Setup,
+    lanes: Box<Lanes>,
+    tallies: Box<Tallies>,
+}
+
+impl LaneTallier {
+    /// The lanes of `world`'s configuration (`world` itself is not kept).
+    pub fn new(world: &RobotWorld) -> LaneTallier {
+        let setup = Setup::new(Isa::detect(), world);
+        let lanes = setup.fresh.clone();
+        let tallies = Box::new(Tallies {
+            runs: [EMPTY_TALLY; LANES],
+            totals: [0.0; LANES],
+            codes: [[0; LANES]; CODE_MOVES],
+            buffered: 0,
+        });
+        LaneTallier {
+            setup,
+            lanes,
+            tallies,
+        }
+    }
+
+    /// What [`rollout_lanes_tally`] does in the world given to [`LaneTallier::new`].
+    ///
+    /// # Panics
+    ///
+    /// If a policy is not over the robot's 16 states.
+    pub fn run(
+        &mut self,
+        runs: &[LaneRun<'_>],
+        moves: u64,
+        bin: impl Fn(f64) -> usize,
+        mut each: impl FnMut(usize, &RunTally),
+    ) {
+        let (setup, lanes, tallies) = (&self.setup, &mut *self.lanes, &mut *self.tallies);
+        for (b, batch) in runs.chunks(LANES).enumerate() {
+            setup.load(lanes, batch);
+            tallies.reset();
+            setup.run(lanes, moves, &mut Tallier { tallies, bin: &bin });
+            tallies.finish();
+            for (i, tally) in tallies.runs[..batch.len()].iter().enumerate() {
+                each(b * LANES + i, tally);
+            }
         }
     }
 }
@@ -267,18 +337,25 @@ impl<B: Fn(f64) -> usize> Record for Tallier<'_, B> {
         let (states, actions, rewards) =
             (&step.before.state, &step.lanes.action, &step.lanes.reward);
         let tl = &mut *self.tallies;
-        for (run, reward) in tl.runs.iter_mut().zip(rewards) {
-            run.total_reward += reward;
+        // Copies first, so that the loops over the lanes vectorise (the tallies and the
+        // lanes are known apart).
+        let (states, actions, rewards) = (*states, *actions, *rewards);
+        // Each lane's total in move order from 0.0, as a scalar loop adds it.
+        let mut totals = tl.totals;
+        for (total, reward) in totals.iter_mut().zip(rewards) {
+            *total += reward;
         }
-        let mut pair = [0usize; LANES];
-        let mut bin = [0usize; LANES];
+        tl.totals = totals;
+        let mut code = [0u16; LANES];
         for i in 0..LANES {
-            pair[i] = (states[i] & 15) as usize * 5 + (actions[i] as usize).min(4);
-            bin[i] = (self.bin)(rewards[i]).min(TALLY_BINS - 1);
+            let pair = (states[i] & 15) as usize * 5 + (actions[i] as usize).min(4);
+            let bin = (self.bin)(rewards[i]).min(TALLY_BINS - 1);
+            code[i] = (pair * TALLY_BINS + bin) as u16;
         }
-        for (i, run) in tl.runs.iter_mut().enumerate() {
-            run.pairs[pair[i]] += 1;
-            run.bins[bin[i]] += 1;
+        tl.codes[tl.buffered] = code;
+        tl.buffered += 1;
+        if tl.buffered == CODE_MOVES {
+            tl.count();
         }
     }
 }
