@@ -152,6 +152,24 @@ fn xlogx_table() -> &'static [f64] {
     })
 }
 
+/// `log2 n` for `n < XLOGX_TABLE` (`f64::log2` of each, looked up: entropies of short series
+/// take the log of the same few totals again and again).
+fn log2_table() -> &'static [f64] {
+    static T: OnceLock<Vec<f64>> = OnceLock::new();
+    T.get_or_init(|| (0..XLOGX_TABLE).map(|n| (n as f64).log2()).collect())
+}
+
+/// `log2 n`, from a table for small `n` (the same value as `(n as f64).log2()`).
+#[inline]
+fn log2_count(n: u64) -> f64 {
+    let table = log2_table();
+    if (n as usize) < table.len() {
+        table[n as usize]
+    } else {
+        (n as f64).log2()
+    }
+}
+
 /// `c · log2 c` (0 for c ≤ 1), from a table for small counts.
 #[inline]
 fn xlog2x(c: u64, table: &[f64]) -> f64 {
@@ -182,7 +200,7 @@ pub(crate) fn plugin_from_iter<I: Iterator<Item = u64>>(counts: I, total: u64) -
         return 0.0;
     }
     let nf = total as f64;
-    non_negative(nf.log2() - s / nf)
+    non_negative(log2_count(total) - s / nf)
 }
 
 /// Plug-in (maximum-likelihood) Shannon entropy, in bits, of the empirical distribution given by

@@ -153,17 +153,36 @@ pub struct PolicyEvaluation {
     pub sequences: Vec<SequenceMeasures>,
     /// How often each state was met, pooled over all runs.
     pub state_counts: [u64; SensorState::COUNT],
+    /// Every measure's estimate over `runs`, computed once (a study asks for them several
+    /// times per policy).
+    estimates: [Estimate; Measure::COUNT],
 }
 
 impl PolicyEvaluation {
-    /// Mean and spread of `m` over the runs.
+    /// The evaluation made of these runs' measures, sequence measures and pooled state
+    /// counts.
+    pub fn new(
+        runs: Vec<RunMeasures>,
+        sequences: Vec<SequenceMeasures>,
+        state_counts: [u64; SensorState::COUNT],
+    ) -> PolicyEvaluation {
+        let estimates = Measure::ALL.map(|m| Estimate::of(runs.iter().map(|r| r.get(m))));
+        PolicyEvaluation {
+            runs,
+            sequences,
+            state_counts,
+            estimates,
+        }
+    }
+
+    /// Mean and spread of `m` over the runs (as the evaluation was made).
     pub fn estimate(&self, m: Measure) -> Estimate {
-        Estimate::of(self.runs.iter().map(|r| r.get(m)))
+        self.estimates[m.index()]
     }
 
     /// Every measure's estimate, indexed by [`Measure::index`].
     pub fn estimates(&self) -> [Estimate; Measure::COUNT] {
-        Measure::ALL.map(|m| self.estimate(m))
+        self.estimates
     }
 
     /// Mean and spread of the sequence measure `m` over the runs (`None` if not computed).
@@ -272,11 +291,11 @@ pub fn evaluate_and_record(
                         *t += x;
                     }
                 }
-                PolicyEvaluation {
-                    runs: chunk.iter().map(|(m, _)| *m).collect(),
-                    sequences: Vec::new(),
+                PolicyEvaluation::new(
+                    chunk.iter().map(|(m, _)| *m).collect(),
+                    Vec::new(),
                     state_counts,
-                }
+                )
             })
             .collect();
         return (evaluations, vec![Vec::new(); policies.len()]);
@@ -340,14 +359,14 @@ fn policy_evaluation(chunk: &[RunCounts]) -> PolicyEvaluation {
             *t += x;
         }
     }
-    PolicyEvaluation {
-        runs: chunk.iter().map(RunCounts::measures).collect(),
-        sequences: chunk
+    PolicyEvaluation::new(
+        chunk.iter().map(RunCounts::measures).collect(),
+        chunk
             .iter()
             .filter_map(RunCounts::sequence_measures)
             .collect(),
         state_counts,
-    }
+    )
 }
 
 /// One evaluated policy of a reproduction.

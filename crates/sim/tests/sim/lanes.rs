@@ -2,7 +2,7 @@
 //! bit, on every instruction set this CPU has, for random configurations and policies.
 
 use entrobot_sim::lanes::{
-    Isa, LANES, LaneRun, RunTally, TALLY_BINS, rollout_lanes_on, rollout_lanes_tally,
+    Isa, LANES, LaneRun, LaneTallier, RunTally, TALLY_BINS, rollout_lanes_on, rollout_lanes_tally,
 };
 use entrobot_sim::{
     ForwardStop, Policy, Pose, RobotWorld, RolloutStep, WorldParams, rollout, stream_seed,
@@ -135,6 +135,40 @@ fn default_world_every_policy_kind() {
     ];
     // 37 runs: two full batches and a padded one.
     check(&WorldParams::default(), &policies, 11, 37, 400);
+}
+
+/// One tallier reused for slice after slice (as each rayon job of an evaluation keeps one)
+/// gives every slice the tallies a fresh one gives it: nothing of a batch leaks into the next,
+/// whatever the number of moves (here not a multiple of the moves the tallies buffer).
+#[test]
+fn a_reused_tallier_tallies_each_slice_afresh() {
+    let world = RobotWorld::new(&WorldParams::default()).unwrap();
+    let policies = [
+        Policy::random(16),
+        Policy::parse_robot("0=F,1=R,2=L,3=A,5=L,10=R").unwrap(),
+    ];
+    let runs: Vec<LaneRun> = (0..45u64)
+        .map(|i| LaneRun {
+            policy: &policies[i as usize % 2],
+            world_seed: 7 + i,
+            agent_seed: 1000 + i,
+        })
+        .collect();
+    let bin = |r: f64| (r * 1.3) as usize;
+    let tally = |tallier: Option<&mut LaneTallier>, slice: &[LaneRun], moves: u64| {
+        let mut out = Vec::new();
+        match tallier {
+            Some(t) => t.run(slice, moves, bin, |_, t| out.push(t.clone())),
+            None => rollout_lanes_tally(&world, slice, moves, bin, |_, t| out.push(t.clone())),
+        }
+        out
+    };
+    let mut tallier = LaneTallier::new(&world);
+    for (slice, moves) in [(&runs[..5], 131), (&runs[5..40], 77), (&runs[40..], 200)] {
+        let fresh = tally(None, slice, moves);
+        assert_eq!(fresh.len(), slice.len());
+        assert_eq!(tally(Some(&mut tallier), slice, moves), fresh);
+    }
 }
 
 #[test]
