@@ -273,7 +273,16 @@ pub struct LaneTallier {
 impl LaneTallier {
     /// The lanes of `world`'s configuration (`world` itself is not kept).
     pub fn new(world: &RobotWorld) -> LaneTallier {
-        let setup = Setup::new(Isa::detect(), world);
+        LaneTallier::new_on(Isa::detect(), world)
+    }
+
+    /// [`LaneTallier::new`] on instruction set `isa` (for tests and benchmarks).
+    ///
+    /// # Panics
+    ///
+    /// If this CPU lacks `isa` ([`Isa::available`]).
+    pub fn new_on(isa: Isa, world: &RobotWorld) -> LaneTallier {
+        let setup = Setup::new(isa, world);
         let lanes = setup.fresh.clone();
         let tallies = Box::new(Tallies {
             runs: [EMPTY_TALLY; LANES],

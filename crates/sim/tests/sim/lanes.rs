@@ -95,7 +95,8 @@ fn check(params: &WorldParams, policies: &[Policy], seed: u64, n_runs: usize, mo
             assert_eq!(w.len(), g.len());
         }
     }
-    // The tallies of the lane loop are the counts and in-order sums of the scalar moves.
+    // The tallies of the lane loop are the counts and in-order sums of the scalar moves, on
+    // every instruction set.
     let bin = |r: f64| (r * 1.7) as usize;
     let mut got = Vec::new();
     rollout_lanes_tally(&world, &runs, moves, bin, |i, t| {
@@ -103,6 +104,11 @@ fn check(params: &WorldParams, policies: &[Policy], seed: u64, n_runs: usize, mo
         got.push(t.clone());
     });
     assert_eq!(got.len(), runs.len());
+    for isa in isas() {
+        let mut on = Vec::new();
+        LaneTallier::new_on(isa, &world).run(&runs, moves, bin, |_, t| on.push(t.clone()));
+        assert_eq!(on, got, "{isa:?} tallies");
+    }
     for (r, (w, g)) in want.iter().zip(&got).enumerate() {
         let mut t = RunTally {
             pairs: [0; 80],
