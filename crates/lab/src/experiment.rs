@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use entrobot_sim::lanes::{LANES, LaneRun, rollout_lanes, rollout_lanes_tally};
+use entrobot_sim::lanes::{LANES, LaneRun, LaneTallier, rollout_lanes};
 use entrobot_sim::{
     AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
     RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
@@ -264,17 +264,36 @@ pub struct PolicyEvaluation {
     pub sequences: Vec<SequenceMeasures>,
     /// How often each state was met, pooled over all runs.
     pub state_counts: [u64; SensorState::COUNT],
+    /// Every measure's estimate over `runs`, computed once (a study asks for them several
+    /// times per policy).
+    estimates: [Estimate; Measure::COUNT],
 }
 
 impl PolicyEvaluation {
-    /// Mean and spread of `m` over the runs.
+    /// The evaluation made of these runs' measures, sequence measures and pooled state
+    /// counts.
+    pub fn new(
+        runs: Vec<RunMeasures>,
+        sequences: Vec<SequenceMeasures>,
+        state_counts: [u64; SensorState::COUNT],
+    ) -> PolicyEvaluation {
+        let estimates = Measure::ALL.map(|m| Estimate::of(runs.iter().map(|r| r.get(m))));
+        PolicyEvaluation {
+            runs,
+            sequences,
+            state_counts,
+            estimates,
+        }
+    }
+
+    /// Mean and spread of `m` over the runs (as the evaluation was made).
     pub fn estimate(&self, m: Measure) -> Estimate {
-        Estimate::of(self.runs.iter().map(|r| r.get(m)))
+        self.estimates[m.index()]
     }
 
     /// Every measure's estimate, indexed by [`Measure::index`].
     pub fn estimates(&self) -> [Estimate; Measure::COUNT] {
-        Measure::ALL.map(|m| self.estimate(m))
+        self.estimates
     }
 
     /// Mean and spread of the sequence measure `m` over the runs (`None` if not computed).
@@ -357,20 +376,38 @@ pub fn evaluate_and_record(
         }
     };
     if !sequences && !trajectories {
-        // Counts and totals only: tallied inside the lane loop, no call per move.
-        let counts: Vec<RunCounts> = items
+        // Counts and totals only: tallied inside the lane loop (no call per move), each run
+        // reduced at once to its measures and state counts; one tallier per rayon job.
+        let batches: Vec<Vec<(RunMeasures, [u64; SensorState::COUNT])>> = items
             .par_chunks(LANES)
-            .flat_map_iter(|chunk| {
-                let mut counts = Vec::with_capacity(chunk.len());
-                rollout_lanes_tally(&world, chunk, moves, RunCounts::tally_bin, |_, t| {
-                    counts.push(RunCounts::from_tally(t))
-                });
-                counts
-            })
+            .map_init(
+                || LaneTallier::new(&world),
+                |tallier, chunk| {
+                    let mut out = Vec::with_capacity(chunk.len());
+                    tallier.run(chunk, moves, RunCounts::tally_bin, |_, t| {
+                        let counts = RunCounts::from_tally(t);
+                        out.push((counts.measures(), counts.states()));
+                    });
+                    out
+                },
+            )
             .collect();
-        let evaluations = counts
+        let per_run: Vec<_> = batches.into_iter().flatten().collect();
+        let evaluations = per_run
             .chunks(runs as usize)
-            .map(policy_evaluation)
+            .map(|chunk| {
+                let mut state_counts = [0u64; SensorState::COUNT];
+                for (_, states) in chunk {
+                    for (t, x) in state_counts.iter_mut().zip(states) {
+                        *t += x;
+                    }
+                }
+                PolicyEvaluation::new(
+                    chunk.iter().map(|(m, _)| *m).collect(),
+                    Vec::new(),
+                    state_counts,
+                )
+            })
             .collect();
         return (evaluations, vec![Vec::new(); policies.len()]);
     }
@@ -433,14 +470,14 @@ fn policy_evaluation(chunk: &[RunCounts]) -> PolicyEvaluation {
             *t += x;
         }
     }
-    PolicyEvaluation {
-        runs: chunk.iter().map(RunCounts::measures).collect(),
-        sequences: chunk
+    PolicyEvaluation::new(
+        chunk.iter().map(RunCounts::measures).collect(),
+        chunk
             .iter()
             .filter_map(RunCounts::sequence_measures)
             .collect(),
         state_counts,
-    }
+    )
 }
 
 /// One evaluated policy of a reproduction.
