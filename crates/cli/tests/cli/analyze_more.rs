@@ -211,7 +211,7 @@ fn integration_of_the_analysed_columns() {
     assert!(text.contains("integration of `x`, `y`: 0.0000"), "{text}");
     assert!(
         text.contains(
-            "evidence over 1 partitionings: mean minimum 0.0000, mean maximum 0.0000; 0.0% of rows"
+            "evidence over 1 partitioning: mean minimum 0.0000, mean maximum 0.0000; 0.0% of rows"
         ),
         "{text}"
     );

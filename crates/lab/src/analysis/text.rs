@@ -158,8 +158,9 @@ impl Analysis {
             );
             let _ = writeln!(
                 s,
-                "  evidence over {} partitionings: mean minimum {:.4}, mean maximum {:.4}; {:.1}% of rows with a positive minimum",
+                "  evidence over {} partitioning{}: mean minimum {:.4}, mean maximum {:.4}; {:.1}% of rows with a positive minimum",
                 g.partitionings,
+                if g.partitionings == 1 { "" } else { "s" },
                 g.evidence_min_mean,
                 g.evidence_max_mean,
                 100.0 * g.integrated_fraction
