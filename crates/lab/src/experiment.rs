@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use entrobot_sim::lanes::{LANES, LaneRun, LaneTallier, rollout_lanes};
+use entrobot_sim::lanes::{LANES, LaneRun, LaneTallier, rollout_lanes, rollout_lanes_tally};
 use entrobot_sim::{
     AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
     RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
