@@ -153,6 +153,7 @@ pub struct Analysis {
     /// The condition columns of the conditional transfer entropies.
     pub conditions: Vec<String>,
     /// The integration of the analysed columns (`--integration`).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub integration: Option<IntegrationReport>,
     /// Column order as analysed (the maps above are sorted by name).
     pub order: Vec<String>,
