@@ -142,30 +142,39 @@ const _: () = assert!(DENSE_MAX <= 1 << 32); // dense codes are u32
 /// count of the joint state, `counts[1 + g]` that of its marginal state of group `g`, and `N`
 /// the number of windows (all as Inform's `double`s).
 ///
-/// With `global`, instead the one value `Σ count · f / N` over the joint states in the order of
-/// their codes (Inform's global sums, in Inform's order when the table is dense).
+/// They go into `sink`: [`Sink::Each`] takes them in window order; [`Sink::Mean`] instead the
+/// one value `Σ count · f / N` over the joint states in the order of their codes (Inform's
+/// global sums, in Inform's order when the table is dense). `false` when the guard fails.
 ///
 /// With `guard`, `l.b` is a guess that the counting pass checks against every symbol of every
-/// variable: `None` when a symbol is outside `0..l.b` (or the table would not be dense), and
+/// variable: `false` when a symbol is outside `0..l.b` (or the table would not be dense), and
 /// the caller finds the range and calls again without `guard`. A guess that passes is the
 /// base itself when it is at most one more than the largest symbol (at least 2), so the values
 /// are those of the unguarded call, bit for bit.
 pub(super) fn local_values<S: Sym>(
     vars: &[&[S]],
     l: &Layout<'_>,
-    global: bool,
+    sink: Sink<'_>,
     guard: bool,
     f: impl Fn(&[f64], f64) -> f64,
-) -> PyResult<Option<Vec<f64>>> {
+) -> PyResult<bool> {
     let too_large = || PyValueError::new_err("the joint state space is too large");
     let nd = l.digits.len() as u32;
     let space = match l.b.checked_pow(nd) {
         Some(space) => space,
-        None if guard => return Ok(None), // the caller's checks come first
+        None if guard => return Ok(false), // the caller's checks come first
         None => return Err(too_large()),
     };
     let per_run = (l.m + 1).saturating_sub(l.span);
     let total = l.n * per_run;
+    if let Sink::Each(out) = &sink
+        && out.len() != total
+    {
+        return Err(PyValueError::new_err(format!(
+            "{} places for the local values of {total} windows",
+            out.len()
+        )));
+    }
     let code = |r: usize, t: usize| -> u64 {
         let base = r * l.m + t;
         l.digits.iter().fold(0u64, |c, d| {
@@ -174,22 +183,21 @@ pub(super) fn local_values<S: Sym>(
     };
     // The distinct joint states (dense: every state of the space), each window's index among
     // them, and their counts.
-    let dense = space <= DENSE || (space <= DENSE_MAX && space <= 4 * total as u64);
+    let dense = is_dense(space, total);
     let mut counts: Vec<u32>;
     let mut ids: Vec<u32> = Vec::new();
     let mut states: Vec<u64> = Vec::new();
     if guard && !dense {
-        return Ok(None);
+        return Ok(false);
     }
     if dense {
-        counts = vec![0; space as usize];
         if guard {
-            let mut seen = 0;
-            dense_pass(vars, l, per_run, Pass::Guarded(&mut counts, &mut seen));
-            if u64::from(seen) >= l.b {
-                return Ok(None);
+            match guarded_counts(vars, l) {
+                Some(c) => counts = c,
+                None => return Ok(false),
             }
         } else {
+            counts = vec![0; space as usize];
             dense_pass(vars, l, per_run, Pass::Count(&mut counts));
         }
     } else {
@@ -243,20 +251,52 @@ pub(super) fn local_values<S: Sym>(
         }
         value[i] = f(&args, big_n);
     }
-    if global {
-        let sum = counts
-            .iter()
-            .zip(&value)
-            .filter(|(c, _)| **c != 0)
-            .fold(0.0, |acc, (&c, &v)| acc + f64::from(c) * v);
-        return Ok(Some(vec![sum / big_n]));
+    match sink {
+        Sink::Mean(mean) => {
+            let sum = counts
+                .iter()
+                .zip(&value)
+                .filter(|(c, _)| **c != 0)
+                .fold(0.0, |acc, (&c, &v)| acc + f64::from(c) * v);
+            *mean = sum / big_n;
+        }
+        Sink::Each(out) if dense => dense_pass(vars, l, per_run, Pass::Gather(&value, out)),
+        Sink::Each(out) => {
+            for (o, &i) in out.iter_mut().zip(&ids) {
+                *o = value[i as usize];
+            }
+        }
     }
-    if dense {
-        let mut out = Vec::with_capacity(total);
-        dense_pass(vars, l, per_run, Pass::Gather(&value, &mut out));
-        return Ok(Some(out));
+    Ok(true)
+}
+
+/// Where [`local_values`] puts its values.
+pub(super) enum Sink<'a> {
+    /// Their mean weighted by the counts (Inform's global value).
+    Mean(&'a mut f64),
+    /// Every window's, in order (a slice of exactly the number of windows).
+    Each(&'a mut [f64]),
+}
+
+/// Whether the joint states of `total` windows in a space of `space` are counted in a dense
+/// table.
+fn is_dense(space: u64, total: usize) -> bool {
+    space <= DENSE || (space <= DENSE_MAX && space <= 4 * total as u64)
+}
+
+/// The counts of the windows' joint states (indexed by code) in one pass, with `l.b` a guess
+/// checked against every symbol of every variable on the way (as [`local_values`]' `guard`):
+/// `None` when a symbol is outside `0..l.b` or the table would not be dense.
+pub(super) fn guarded_counts<S: Sym>(vars: &[&[S]], l: &Layout<'_>) -> Option<Vec<u32>> {
+    let space = l.b.checked_pow(l.digits.len() as u32)?;
+    let per_run = (l.m + 1).saturating_sub(l.span);
+    if !is_dense(space, l.n * per_run) {
+        return None;
     }
-    Ok(Some(ids.iter().map(|&i| value[i as usize]).collect()))
+    let mut counts = vec![0; space as usize];
+    let mut seen = 0;
+    dense_pass(vars, l, per_run, Pass::Guarded(&mut counts, &mut seen));
+    (u64::from(seen) < l.b).then_some(counts)
 }
 
 /// What a dense pass over the windows does with their joint codes.
@@ -267,8 +307,9 @@ pub(super) enum Pass<'a> {
     /// symbols), and keep the largest symbol (as `u32`: a negative one is larger than any
     /// base) of every variable, all its symbols, windows or not.
     Guarded(&'a mut [u32], &'a mut u32),
-    /// Append the value of each (indexed by code).
-    Gather(&'a [f64], &'a mut Vec<f64>),
+    /// Write the value of each (indexed by code), in window order (a slice of exactly the
+    /// number of windows).
+    Gather(&'a [f64], &'a mut [f64]),
 }
 
 /// Windows per chunk: their codes stay in L1 while they are built and used.
@@ -315,19 +356,43 @@ fn chunk_top<S: Sym>(vars: &[&[S]], l: &Layout<'_>, r: usize, t: usize, len: usi
         .unwrap_or(0)
 }
 
+/// Counts `codes` into `counts`, or with three `spare` tables, into four interleaved ones
+/// (summed at the end of the pass).
+#[inline(always)]
+fn count_codes(codes: &[u32], counts: &mut [u32], spare: &mut [Vec<u32>]) {
+    let [c0, c1, c2] = spare else {
+        for &c in codes {
+            counts[c as usize] += 1;
+        }
+        return;
+    };
+    let quads = codes.chunks_exact(4);
+    let tail = quads.remainder();
+    for q in quads {
+        counts[q[0] as usize] += 1;
+        c0[q[1] as usize] += 1;
+        c1[q[2] as usize] += 1;
+        c2[q[3] as usize] += 1;
+    }
+    for &c in tail {
+        counts[c as usize] += 1;
+    }
+}
+
 #[inline(always)]
 fn dense_pass_body<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, mut pass: Pass<'_>) {
     let mut buf = [0u32; CHUNK];
     // Small tables: four interleaved copies, so that runs of one state do not wait on the
     // previous increment.
     let copies = match &pass {
-        Pass::Count(c) if c.len() <= 1 << 14 => 4,
+        Pass::Count(c) | Pass::Guarded(c, _) if c.len() <= 1 << 14 => 4,
         _ => 1,
     };
     let mut spare: Vec<Vec<u32>> = match &pass {
-        Pass::Count(c) if copies > 1 => vec![vec![0; c.len()]; copies - 1],
+        Pass::Count(c) | Pass::Guarded(c, _) if copies > 1 => vec![vec![0; c.len()]; copies - 1],
         _ => Vec::new(),
     };
+    let mut done = 0;
     for r in 0..l.n {
         let mut t = 0;
         while t < per_run {
@@ -337,37 +402,20 @@ fn dense_pass_body<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, mut pa
             match &mut pass {
                 Pass::Guarded(counts, seen) => {
                     **seen = (**seen).max(chunk_top(vars, l, r, t, len));
-                    for &c in codes.iter() {
-                        counts[c as usize] += 1;
-                    }
+                    count_codes(codes, counts, &mut spare);
                 }
-                Pass::Count(counts) if copies > 1 => {
-                    let (c0, rest) = spare.split_at_mut(1);
-                    let (c1, c2) = rest.split_at_mut(1);
-                    let (c0, c1, c2) = (&mut c0[0], &mut c1[0], &mut c2[0]);
-                    let quads = codes.chunks_exact(4);
-                    let tail = quads.remainder();
-                    for q in quads {
-                        counts[q[0] as usize] += 1;
-                        c0[q[1] as usize] += 1;
-                        c1[q[2] as usize] += 1;
-                        c2[q[3] as usize] += 1;
+                Pass::Count(counts) => count_codes(codes, counts, &mut spare),
+                Pass::Gather(value, out) => {
+                    for (o, &c) in out[done..done + len].iter_mut().zip(codes.iter()) {
+                        *o = value[c as usize];
                     }
-                    for &c in tail {
-                        counts[c as usize] += 1;
-                    }
+                    done += len;
                 }
-                Pass::Count(counts) => {
-                    for &c in codes.iter() {
-                        counts[c as usize] += 1;
-                    }
-                }
-                Pass::Gather(value, out) => out.extend(codes.iter().map(|&c| value[c as usize])),
             }
             t += len;
         }
     }
-    if let Pass::Count(counts) = pass {
+    if let Pass::Count(counts) | Pass::Guarded(counts, _) = pass {
         for s in &spare {
             for (c, &x) in counts.iter_mut().zip(s) {
                 *c += x;

@@ -13,15 +13,16 @@
 //! The callers (the Python modules) have made Inform's checks first: every state is in `0..b`.
 //! The `pi_*` functions take `uint8`, `uint32` or `int32` arrays, all of one dtype.
 
-use numpy::{PyArray1, PyReadonlyArrayDyn};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
 mod kernel;
 
+use entrobot_info::JointCounts;
 use kernel::{
-    Digit, Layout, Pass, Sym, byte_counts, byte_pair_counts, dense_pass, local_values, narrow,
-    range,
+    Digit, Layout, Pass, Sink, Sym, byte_counts, byte_pair_counts, dense_pass, guarded_counts,
+    local_values, narrow, range,
 };
 
 /// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
@@ -78,29 +79,50 @@ fn locals<'py>(
     l: &Layout<'_>,
     f: impl Fn(&[f64], f64) -> f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let v = values(arrays, l, false, false, f)?.ok_or_else(unguarded)?;
-    Ok(PyArray1::from_vec(py, v))
+    let out = PyArray1::zeros(py, windows(l), false);
+    let done = values(
+        arrays,
+        l,
+        Sink::Each(out.readwrite().as_slice_mut()?),
+        false,
+        f,
+    )?;
+    done.then_some(out).ok_or_else(unguarded)
 }
 
-/// The local values as a numpy array, or (`local = false`) their mean as a float.
-fn local_or_global<'py>(
+/// The number of windows of `l`.
+fn windows(l: &Layout<'_>) -> usize {
+    l.n * (l.m + 1).saturating_sub(l.span)
+}
+
+/// The local values as a numpy array, or (`local = false`) their mean as a float; `None`
+/// when a guess of the base fails (see [`values`]).
+fn local_or_mean<'py>(
     py: Python<'py>,
     arrays: &[Bound<'py, PyAny>],
     l: &Layout<'_>,
     local: bool,
+    guess: bool,
     f: impl Fn(&[f64], f64) -> f64,
-) -> PyResult<Bound<'py, PyAny>> {
-    let v = values(arrays, l, !local, false, f)?.ok_or_else(unguarded)?;
-    wrap(py, v, local)
-}
-
-/// The local values as a numpy array, or their mean (`local = false`) as a float.
-fn wrap(py: Python<'_>, v: Vec<f64>, local: bool) -> PyResult<Bound<'_, PyAny>> {
-    Ok(if local {
-        PyArray1::from_vec(py, v).into_any()
-    } else {
-        v[0].into_pyobject(py)?.into_any()
-    })
+) -> PyResult<Option<Bound<'py, PyAny>>> {
+    if local {
+        // A numpy array written in place (numpy's allocator: the pages come cheaper than a
+        // vector's).
+        let out = PyArray1::zeros(py, windows(l), false);
+        let done = values(
+            arrays,
+            l,
+            Sink::Each(out.readwrite().as_slice_mut()?),
+            guess,
+            f,
+        )?;
+        return Ok(done.then(|| out.into_any()));
+    }
+    let mut mean = 0.0;
+    let done = values(arrays, l, Sink::Mean(&mut mean), guess, f)?;
+    done.then(|| mean.into_pyobject(py).map(|m| m.into_any()))
+        .transpose()
+        .map_err(Into::into)
 }
 
 /// An unguarded [`local_values`] gives values (this is never called).
@@ -111,45 +133,51 @@ fn unguarded() -> PyErr {
 /// Symbols of each variable from which [`values`] guesses the base.
 const GUESS_PREFIX: usize = 1 << 16;
 
+/// PyInform's base guessed from the first [`GUESS_PREFIX`] symbols of every variable: one
+/// more than the largest, at least 2; `None` for a negative state.
+fn guess_base<S: Sym>(s: &[&[S]]) -> Option<u64> {
+    let top = s
+        .iter()
+        .map(|v| {
+            v[..v.len().min(GUESS_PREFIX)]
+                .iter()
+                .fold(0u32, |m, &x| m.max(x.code()))
+        })
+        .max()
+        .unwrap_or(0);
+    (top <= i32::MAX as u32).then(|| (u64::from(top) + 1).max(2))
+}
+
 /// [`local_values`] over PyInform's `int32` arrays (flat, `n · m` symbols each, every state
-/// in `0..b`: the caller has checked).
+/// in `0..b`: the caller has checked) into `sink`.
 ///
 /// With `guess`, unchecked arrays and no `l.b`: the base is guessed as PyInform's from the
 /// first [`GUESS_PREFIX`] symbols of every variable and checked against all of them while the
-/// windows are counted (`local_values`' `guard`); `None` when the guess fails (a larger or a
+/// windows are counted (`local_values`' `guard`); `false` when the guess fails (a larger or a
 /// negative state later on), and the caller checks and calls again with the base.
 fn values<'py>(
     arrays: &[Bound<'py, PyAny>],
     l: &Layout<'_>,
-    global: bool,
+    sink: Sink<'_>,
     guess: bool,
     f: impl Fn(&[f64], f64) -> f64,
-) -> PyResult<Option<Vec<f64>>> {
+) -> PyResult<bool> {
     with_slices!(arrays, Some(l.n * l.m), |s| {
         if !guess {
-            return local_values(&s, l, global, false, &f);
+            return local_values(&s, l, sink, false, &f);
         }
-        let top = s
-            .iter()
-            .map(|v| {
-                v[..v.len().min(GUESS_PREFIX)]
-                    .iter()
-                    .fold(0u32, |m, &x| m.max(x.code()))
-            })
-            .max()
-            .unwrap_or(0);
-        if top > i32::MAX as u32 {
-            return Ok(None); // a negative state: the caller's checks say so
-        }
+        let Some(b) = guess_base(&s) else {
+            return Ok(false); // a negative state: the caller's checks say so
+        };
         let guessed = Layout {
-            b: (u64::from(top) + 1).max(2),
+            b,
             n: l.n,
             m: l.m,
             span: l.span,
             digits: l.digits,
             groups: l.groups,
         };
-        local_values(&s, &guessed, global, true, &f)
+        local_values(&s, &guessed, sink, true, &f)
     })
 }
 
@@ -296,6 +324,54 @@ fn pi_local_entropy_rate<'py>(
     locals(py, &[x], &l, |c, _| (c[1] / c[0]).log2())
 }
 
+/// The global entropy rate (`entrobot.entropy_rate` of the series as `n` runs of `m`, the
+/// same bits) straight from PyInform's `int32` array (flat, `n · m` symbols; `m > k ≥ 1`): one
+/// pass that counts the windows of `k + 1` symbols with PyInform's base guessed and checked
+/// on the way, no copy. `None` when the guess fails (a larger or a negative state later on)
+/// or the table would not be dense: the caller then narrows, checks and calls the measure.
+///
+/// The value is `entrobot-info`'s: `H(window) − H(history)` from the same counts in the same
+/// (code) order, whatever the table, and the base (every base above the largest state
+/// orders the joint states alike).
+#[pyfunction]
+fn pi_entropy_rate(
+    x: PyReadonlyArrayDyn<'_, i32>,
+    n: usize,
+    m: usize,
+    k: usize,
+) -> PyResult<Option<f64>> {
+    if k == 0 || m <= k || n == 0 {
+        return Err(PyValueError::new_err(
+            "the series must have runs longer than k ≥ 1",
+        ));
+    }
+    let s = slices(std::slice::from_ref(&x), Some(n * m))?;
+    let Some(b) = guess_base(&s) else {
+        return Ok(None);
+    };
+    let digits: Vec<Digit> = run_of(0, 0, k + 1).collect();
+    let l = Layout {
+        n,
+        m,
+        span: k + 1,
+        b,
+        digits: &digits,
+        groups: &[],
+    };
+    let Some(counts) = guarded_counts(&s, &l) else {
+        return Ok(None);
+    };
+    // The dense table has b^(k+1) entries, so b^k does not overflow.
+    let history = b.pow(k as u32);
+    let counts = counts.into_iter().map(u64::from).collect();
+    let info_error = |e: entrobot_info::InfoError| PyValueError::new_err(e.to_string());
+    let j = JointCounts::from_dense(vec![history, b], counts).map_err(info_error)?;
+    let past = j.marginal(&[0]).map_err(info_error)?;
+    // entrobot-info's clean-up of a difference of entropies: below 1e-13 in size is 0.
+    let h = j.entropy() - past.entropy();
+    Ok(Some(if h.abs() < 1e-13 { 0.0 } else { h }))
+}
+
 /// Inform's `inform_local_mutual_info` of two series: `log2((j·norm)/m)`, `norm = N·N/N`,
 /// `m` the product of the marginal counts.
 #[pyfunction]
@@ -325,6 +401,10 @@ fn pi_local_mutual_info<'py>(
 
 /// Inform's `inform_local_conditional_entropy(xs, ys)` (`h(ys | xs)`): `log2(m/s)`, `m` the
 /// count of `x`, `s` of `(x, y)`; with `local = False` their mean (a float).
+///
+/// `b = 0`: the arrays are unchecked; the base is guessed and checked as they are counted
+/// (as [`pi_transfer_entropy`]'s), `None` when that fails: the caller then checks and calls
+/// again with the base.
 #[pyfunction]
 fn pi_conditional_entropy<'py>(
     py: Python<'py>,
@@ -333,7 +413,7 @@ fn pi_conditional_entropy<'py>(
     size: usize,
     b: u64,
     local: bool,
-) -> PyResult<Bound<'py, PyAny>> {
+) -> PyResult<Option<Bound<'py, PyAny>>> {
     let digits = [Digit { var: 0, offset: 0 }, Digit { var: 1, offset: 0 }];
     let groups: [&[usize]; 1] = [&[0]];
     let l = Layout {
@@ -344,7 +424,7 @@ fn pi_conditional_entropy<'py>(
         digits: &digits,
         groups: &groups,
     };
-    local_or_global(py, &[x, y], &l, local, |c, _| (c[1] / c[0]).log2())
+    local_or_mean(py, &[x, y], &l, local, b == 0, |c, _| (c[1] / c[0]).log2())
 }
 
 /// Inform's `inform_local_transfer_entropy` `source → target` with history `k` and any
@@ -401,10 +481,9 @@ fn pi_transfer_entropy<'py>(
     };
     let mut arrays = vec![source, target];
     arrays.extend(background);
-    let v = values(&arrays, &l, !local, b == 0, |c, _| {
+    local_or_mean(py, &arrays, &l, local, b == 0, |c, _| {
         ((c[0] * c[1]) / (c[2] * c[3])).log2()
-    })?;
-    v.map(|v| wrap(py, v, local)).transpose()
+    })
 }
 
 /// Inform's relative entropy of the state distributions of two `int32` series (every state in
@@ -542,6 +621,7 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pi_local_block_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_active_info, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_entropy_rate, m)?)?;
+    m.add_function(wrap_pyfunction!(pi_entropy_rate, m)?)?;
     m.add_function(wrap_pyfunction!(pi_local_mutual_info, m)?)?;
     m.add_function(wrap_pyfunction!(pi_conditional_entropy, m)?)?;
     m.add_function(wrap_pyfunction!(pi_relative_entropy, m)?)?;

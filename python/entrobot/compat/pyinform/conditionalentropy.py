@@ -27,6 +27,12 @@ def conditional_entropy(xs, ys, local=False):
         ce = _entrobot.pi_conditional_entropy_bytes(us, vs)
         if ce is not None:
             return ce
+    else:
+        # One pass counting the steps with PyInform's base guessed and checked on the way (no
+        # range pass first); only when that fails, the checks and the base below.
+        ce = _entrobot.pi_conditional_entropy(us.reshape(-1), vs.reshape(-1), us.size, 0, True)
+        if ce is not None:
+            return ce.reshape(us.shape)
     lx, hx = bounds(us)
     ly, hy = bounds(vs)
     check_negative(lx, ly)
