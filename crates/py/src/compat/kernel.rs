@@ -299,6 +299,59 @@ pub(super) fn guarded_counts<S: Sym>(vars: &[&[S]], l: &Layout<'_>) -> Option<Ve
     (u64::from(seen) < l.b).then_some(counts)
 }
 
+/// [`guarded_counts`] of the windows of `l` (one variable, digits its `span` consecutive
+/// symbols) through the windows one symbol longer at every other position, each holding two
+/// windows of `l` (its prefix and its suffix): half the increments. Each run's last window
+/// when their number is odd is counted on its own. `None` as [`guarded_counts`], or when a
+/// run holds fewer than two windows or the longer windows' table would not be dense.
+pub(super) fn guarded_counts_by_pairs<S: Sym>(x: &[S], l: &Layout<'_>) -> Option<Vec<u32>> {
+    let per_run = (l.m + 1).checked_sub(l.span)?;
+    if per_run < 2 || l.n == 0 {
+        return None;
+    }
+    let space = l.b.checked_pow(l.span as u32)?;
+    let long_space = space.checked_mul(l.b)?;
+    if !is_dense(long_space, l.n * (per_run - 1)) {
+        return None;
+    }
+    let digits: Vec<Digit> = (0..=l.span).map(|o| Digit { var: 0, offset: o }).collect();
+    let long = Layout {
+        n: l.n,
+        m: l.m,
+        span: l.span + 1,
+        b: l.b,
+        digits: &digits,
+        groups: &[],
+    };
+    let mut long_counts = vec![0u32; long_space as usize];
+    let mut seen = 0;
+    dense_pass(
+        &[x],
+        &long,
+        per_run - 1,
+        Pass::GuardedEven(&mut long_counts, &mut seen),
+    );
+    // Every symbol of every run is checked: the longer windows span each run.
+    if u64::from(seen) >= l.b {
+        return None;
+    }
+    let mut counts = vec![0u32; space as usize];
+    for (c, &k) in long_counts.iter().enumerate().filter(|(_, k)| **k != 0) {
+        counts[c / l.b as usize] += k;
+        counts[c % space as usize] += k;
+    }
+    if per_run % 2 == 1 {
+        for r in 0..l.n {
+            let start = r * l.m + per_run - 1;
+            let code = x[start..start + l.span]
+                .iter()
+                .fold(0u64, |c, &v| c * l.b + u64::from(v.code()));
+            counts[code as usize] += 1;
+        }
+    }
+    Some(counts)
+}
+
 /// What a dense pass over the windows does with their joint codes.
 pub(super) enum Pass<'a> {
     /// Count them.
@@ -307,13 +360,17 @@ pub(super) enum Pass<'a> {
     /// symbols), and keep the largest symbol (as `u32`: a negative one is larger than any
     /// base) of every variable, all its symbols, windows or not.
     Guarded(&'a mut [u32], &'a mut u32),
+    /// As `Guarded`, counting only the windows at even positions of each run.
+    GuardedEven(&'a mut [u32], &'a mut u32),
     /// Write the value of each (indexed by code), in window order (a slice of exactly the
     /// number of windows).
     Gather(&'a [f64], &'a mut [f64]),
 }
 
-/// Windows per chunk: their codes stay in L1 while they are built and used.
+/// Windows per chunk: their codes stay in L1 while they are built and used (even: see
+/// [`Pass::GuardedEven`]).
 const CHUNK: usize = 2048;
+const _: () = assert!(CHUNK.is_multiple_of(2));
 
 /// The joint codes of the windows of run `r` starting at `t .. t + out.len()`, digit by digit
 /// (vectorised multiply-adds).
@@ -398,13 +455,22 @@ fn dense_pass_body<S: Sym>(vars: &[&[S]], l: &Layout<'_>, per_run: usize, mut pa
         while t < per_run {
             let len = CHUNK.min(per_run - t);
             let codes = &mut buf[..len];
-            chunk_codes(vars, l, r, t, codes, matches!(pass, Pass::Guarded(..)));
+            let clamp = matches!(pass, Pass::Guarded(..) | Pass::GuardedEven(..));
+            chunk_codes(vars, l, r, t, codes, clamp);
             match &mut pass {
                 Pass::Guarded(counts, seen) => {
                     **seen = (**seen).max(chunk_top(vars, l, r, t, len));
                     count_codes(codes, counts, &mut spare);
                 }
                 Pass::Count(counts) => count_codes(codes, counts, &mut spare),
+                // The chunks start at multiples of CHUNK (even): their even offsets are the
+                // run's even positions.
+                Pass::GuardedEven(counts, seen) => {
+                    **seen = (**seen).max(chunk_top(vars, l, r, t, len));
+                    for &c in codes.iter().step_by(2) {
+                        counts[c as usize] += 1;
+                    }
+                }
                 Pass::Gather(value, out) => {
                     for (o, &c) in out[done..done + len].iter_mut().zip(codes.iter()) {
                         *o = value[c as usize];

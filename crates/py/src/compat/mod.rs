@@ -22,7 +22,7 @@ mod kernel;
 use entrobot_info::JointCounts;
 use kernel::{
     Digit, Layout, Pass, Sink, Sym, byte_counts, byte_pair_counts, dense_pass, guarded_counts,
-    local_values, narrow, range,
+    guarded_counts_by_pairs, local_values, narrow, range,
 };
 
 /// `int32` symbols: `(min, max, symbols)`, the symbols (flat, in order) as `uint8` when every
@@ -358,7 +358,7 @@ fn pi_entropy_rate(
         digits: &digits,
         groups: &[],
     };
-    let Some(counts) = guarded_counts(&s, &l) else {
+    let Some(counts) = guarded_counts_by_pairs(s[0], &l).or_else(|| guarded_counts(&s, &l)) else {
         return Ok(None);
     };
     // The dense table has b^(k+1) entries, so b^k does not overflow.
