@@ -6,17 +6,16 @@
 use std::path::Path;
 
 use entrobot_lab::checkpoints::{self, Analysis, Checkpoints};
-use entrobot_lab::results::checkpoints::{read_checkpoints, write_checkpoints};
 use entrobot_lab::effects::EFFECTS;
 use entrobot_lab::measures::Measure;
 use entrobot_lab::results::Invocation;
+use entrobot_lab::results::checkpoints::{read_checkpoints, write_checkpoints};
 use entrobot_sim::Policy;
 use pyo3::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::config::config_of;
 use crate::errors::value_error;
-
 
 fn parse(json_text: &str) -> PyResult<Checkpoints> {
     serde_json::from_str(json_text).map_err(|e| value_error(format!("checkpoints: {e}")))
