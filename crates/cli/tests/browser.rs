@@ -563,17 +563,38 @@ fn check_replay(s: &Session, results: &Path, artefacts: &Path) {
         "1",
         "500 moves/s: not playing"
     );
-    // 300 ms is about 150 moves: far enough from the last move (501) that the replay is still
-    // playing when it is paused (a click at the end would restart it instead).
-    std::thread::sleep(Duration::from_millis(300));
-    s.click("#play");
-    assert_eq!(
-        s.js("return document.body.dataset.playing;"),
-        "0",
-        "500 moves/s: not paused"
+    // Paused as soon as it has gone 60 moves past `slow`, polled rather than after a fixed
+    // sleep: the replay is time-based, so a browser stalled by a loaded machine could reach
+    // the last move (501) during a fixed sleep, and a click at the end restarts it instead.
+    let waited = Instant::now();
+    // (One attribute read per poll: `moves()` compares two, which a tick may part while it plays.)
+    let playing_move = || -> i64 {
+        let v = s.js("return document.body.dataset.move;");
+        v.as_str().unwrap().parse().unwrap()
+    };
+    while playing_move() - slow < 60 && waited.elapsed() < Duration::from_secs(10) {
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // The pause is clicked in the page's own task, reading the move first: no tick can come
+    // between. If a stall let the replay reach its last move first (a click there restarts
+    // it), the second click pauses the restarted replay, and that pause is what is checked.
+    let pause = || -> (i64, String) {
+        let v = s.js("const m = document.body.dataset.move; document.getElementById('play').click(); return m + ',' + document.body.dataset.playing;");
+        let (m, playing) = v.as_str().unwrap().split_once(',').unwrap();
+        (m.parse().unwrap(), playing.to_string())
+    };
+    let (reached, mut playing) = pause();
+    let mut at = reached;
+    if at >= 501 && playing == "1" {
+        (at, playing) = pause();
+    }
+    assert_eq!(playing, "0", "500 moves/s: not paused (at move {at})");
+    assert!(at < 501, "500 moves/s: paused at the end ({at})");
+    assert_eq!(s.moves(), at, "the paused replay moved on");
+    assert!(
+        reached - slow > 50,
+        "500 moves/s advanced {slow} -> {reached}"
     );
-    let fast = s.moves();
-    assert!(fast - slow > 50, "500 moves/s advanced {slow} -> {fast}");
 
     // A different move draws a different picture.
     s.js("const r = document.getElementById('scrub'); r.value = 400; r.dispatchEvent(new Event('input')); return 0;");
