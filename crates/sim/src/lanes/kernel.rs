@@ -113,12 +113,26 @@ pub(super) fn choose(l: &mut Lanes) {
     }
 }
 
+/// The smaller of `a` and `b` as SSE2 `minpd` takes it (`b` when they are equal).
+#[inline(always)]
+fn min_sse(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
+
 /// The sensor state at a pose, as `RobotWorld::read_sensors_sse2` computes it.
 #[inline(always)]
 fn sensors(k: &Consts, x: f64, y: f64, c: f64, s: f64) -> u64 {
     let (p, q) = (k.offset * (c - s), k.offset * (c + s));
-    let dark =
-        |px: f64, py: f64| ((px < 0.0) | (px > k.width) | (py < 0.0) | (py > k.height)) as u64;
+    // A sensor is dark when `px < 0 || px > width || py < 0 || py > height`. The sign of a
+    // difference of two floats is exact (`width - px < 0` exactly when `px > width`), and no
+    // value here is NaN, so the four comparisons are one: the least of `px`, `width - px`,
+    // `py`, `height - py` is below zero. (A `-0.0` is not below zero either way.) One
+    // comparison per sensor instead of four: comparisons into mask registers all share one
+    // execution port.
+    let dark = |px: f64, py: f64| {
+        let least = min_sse(min_sse(px, k.width - px), min_sse(py, k.height - py));
+        (least < 0.0) as u64
+    };
     dark(x + p, y + q)
         | dark(x + q, y + -p) << 1
         | dark(x - q, y + p) << 2
@@ -154,14 +168,15 @@ fn exit_distance(k: &Consts, c: f64, s: f64, px: f64, py: f64) -> f64 {
     tx.min(ty)
 }
 
-/// `RobotWorld::first_exit_sse2` of one lane: the same subtractions, selects and divisions.
+/// The numerators of `RobotWorld::first_exit_sse2` of one lane (the distances to the
+/// reachable rectangle's sides ahead, along x and y): the same subtractions and selects.
 #[inline(always)]
-fn first_exit(k: &Consts, c: f64, s: f64, fl: (f64, f64), fr: (f64, f64)) -> f64 {
+fn exit_numerators(k: &Consts, c: f64, s: f64, fl: (f64, f64), fr: (f64, f64)) -> (f64, f64) {
     // _mm_max_pd(fl, fr) and _mm_min_pd(fl, fr) lane by lane.
     let max_x = if fl.0 > fr.0 { fl.0 } else { fr.0 };
     let max_y = if fl.1 > fr.1 { fl.1 } else { fr.1 };
-    let min_x = if fl.0 < fr.0 { fl.0 } else { fr.0 };
-    let min_y = if fl.1 < fr.1 { fl.1 } else { fr.1 };
+    let min_x = min_sse(fl.0, fr.0);
+    let min_y = min_sse(fl.1, fr.1);
     let num_x = if c > 0.0 {
         k.reach_x_max - max_x
     } else {
@@ -172,9 +187,44 @@ fn first_exit(k: &Consts, c: f64, s: f64, fl: (f64, f64), fr: (f64, f64)) -> f64
     } else {
         k.reach_min - min_y
     };
+    (num_x, num_y)
+}
+
+/// `RobotWorld::first_exit_sse2` of one lane from its numerators: both divisions, then the
+/// smaller quotient.
+#[inline(always)]
+fn first_exit(c: f64, s: f64, num_x: f64, num_y: f64) -> f64 {
     let tx = if c == 0.0 { f64::INFINITY } else { num_x / c };
     let ty = if s == 0.0 { f64::INFINITY } else { num_y / s };
     tx.min(ty)
+}
+
+/// [`first_exit`] with one division instead of two, and whether that could not be decided
+/// (then the caller takes [`first_exit`]).
+///
+/// Which quotient is smaller is decided before dividing: `num_x / c < num_y / s` exactly when
+/// `num_x s − num_y c` has the opposite sign to `c s`. Rounding is monotonic, so where the
+/// rounded products `num_x s` and `num_y c` differ their order is the exact one, the exact
+/// smaller quotient rounds to the smaller (or an equal) float, and dividing only its
+/// numerator gives `tx.min(ty)` bit for bit. Equal products (a tie, or a zero numerator)
+/// are left undecided. An axis the heading is parallel to (`c == 0`: `tx` infinite) is
+/// never the first. `c` and `s` are a heading's cosine and sine (below 2 in magnitude), so a
+/// nonzero quotient never rounds to zero and two zero quotients come only from two zero
+/// numerators (equal products, undecided): the sign of a zero result is the scalar one.
+#[inline(always)]
+fn first_exit_one_division(c: f64, s: f64, num_x: f64, num_y: f64) -> (f64, bool) {
+    let (xs, yc) = (num_x * s, num_y * c);
+    let same_signs = (c < 0.0) == (s < 0.0);
+    let x_smaller = if same_signs { xs < yc } else { yc < xs };
+    let x_first = if s == 0.0 {
+        true
+    } else if c == 0.0 {
+        false
+    } else {
+        x_smaller
+    };
+    let (num, den) = if x_first { (num_x, c) } else { (num_y, s) };
+    (num / den, xs == yc)
 }
 
 /// The first half of every lane's move: draws its world value when the move needs one
@@ -224,6 +274,33 @@ pub(super) fn apply(
     sin_e: &[f64; LANES],
     cos_e: &[f64; LANES],
 ) {
+    // The distance to the edge ahead of every lane, with one division per lane where the
+    // order of the two quotients is known before dividing; lanes moving forward where it is
+    // not (a tie: a numerator of zero, say) take both divisions, as the scalar kernel does.
+    let mut edge = [0.0; LANES];
+    let mut undecided = [false; LANES];
+    for i in 0..LANES {
+        let forward = (l.action[i] == 0) & (l.state[i] & 3 == 0);
+        let (x, y, c, s) = (l.x[i], l.y[i], l.cos[i], l.sin[i]);
+        let (p, q) = (k.offset * (c - s), k.offset * (c + s));
+        let (fl, fr) = ((x + p, y + q), (x + q, y - p));
+        if both {
+            edge[i] = exit_distance(k, c, s, fl.0, fl.1).max(exit_distance(k, c, s, fr.0, fr.1));
+        } else {
+            let (num_x, num_y) = exit_numerators(k, c, s, fl, fr);
+            let (e, tie) = first_exit_one_division(c, s, num_x, num_y);
+            edge[i] = e;
+            undecided[i] = forward & tie;
+        }
+    }
+    if !both && undecided.iter().any(|&u| u) {
+        for i in (0..LANES).filter(|&i| undecided[i]) {
+            let (x, y, c, s) = (l.x[i], l.y[i], l.cos[i], l.sin[i]);
+            let (p, q) = (k.offset * (c - s), k.offset * (c + s));
+            let (num_x, num_y) = exit_numerators(k, c, s, (x + p, y + q), (x + q, y - p));
+            edge[i] = first_exit(c, s, num_x, num_y);
+        }
+    }
     for i in 0..LANES {
         let a = l.action[i];
         let front = l.state[i] & 3 != 0;
@@ -232,14 +309,7 @@ pub(super) fn apply(
         let (x, y, c, s, h) = (l.x[i], l.y[i], l.cos[i], l.sin[i], l.heading[i]);
 
         // Forward: `forward_distance`, then the overshoot.
-        let (p, q) = (k.offset * (c - s), k.offset * (c + s));
-        let (fl, fr) = ((x + p, y + q), (x + q, y - p));
-        let edge = if both {
-            exit_distance(k, c, s, fl.0, fl.1).max(exit_distance(k, c, s, fr.0, fr.1))
-        } else {
-            first_exit(k, c, s, fl, fr)
-        };
-        let d = k.max_forward.min(edge) + k.forward_noise * u[i];
+        let d = k.max_forward.min(edge[i]) + k.forward_noise * u[i];
         let (fx, fy) = (x + d * c, y + d * s);
 
         // Turns L, R, A: the table `TURNS` of the scalar kernel, selected by action.
@@ -277,7 +347,11 @@ pub(super) fn apply(
         let tc = c * ct - s * st;
         let ts = s * ct + c * st;
         let th = h + base + e[i];
-        let th = th - TAU * ((th >= TAU) as u8 as f64) + TAU * ((th < 0.0) as u8 as f64);
+        // `TAU * (flag as f64)` of the scalar kernel is `TAU` or `+0.0`: selected, not
+        // multiplied.
+        let above = if th >= TAU { TAU } else { 0.0 };
+        let below = if th < 0.0 { TAU } else { 0.0 };
+        let th = th - above + below;
 
         let (nx, ny) = (if forward { fx } else { x }, if forward { fy } else { y });
         let (nc, ns) = (if turn { tc } else { c }, if turn { ts } else { s });
@@ -302,11 +376,97 @@ pub(super) fn apply(
 
 #[cfg(test)]
 mod tests {
+    use proptest::prelude::*;
     use rand::RngExt;
     use rand_xoshiro::rand_core::SeedableRng;
 
     use super::*;
     use crate::seeding::Stream;
+
+    /// Values where the order of the quotients is hardest to get right: zeros of both signs,
+    /// the smallest subnormal, values a few ulps apart, and ordinary ones.
+    fn edgy() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            Just(0.0),
+            Just(-0.0),
+            Just(f64::from_bits(1)),
+            Just(-f64::from_bits(1)),
+            Just(1.0),
+            Just(-1.0),
+            Just(std::f64::consts::FRAC_1_SQRT_2),
+            Just(-std::f64::consts::FRAC_1_SQRT_2),
+            Just(6.0),
+            (0u64..7).prop_map(|k| f64::from_bits(0.1f64.to_bits() + k - 3)),
+            -200.0..200.0f64,
+            -1.0..1.0f64,
+        ]
+    }
+
+    /// [`edgy`] values a heading's cosine or sine can take (within rounding of ±1).
+    fn edgy_unit() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            edgy().prop_filter("a cosine or sine", |v| v.abs() <= 1.0),
+            Just(1.0 + f64::EPSILON),
+            Just(-1.0 - f64::EPSILON),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(20_000))]
+
+        /// Wherever the one-division exit is decided it is the two-division exit, bit for bit.
+        #[test]
+        fn one_division_is_the_smaller_quotient(
+            c in edgy_unit(), s in edgy_unit(), num_x in edgy(), num_y in edgy(),
+        ) {
+            prop_assume!(c != 0.0 || s != 0.0);
+            let want = first_exit(c, s, num_x, num_y);
+            let (got, undecided) = first_exit_one_division(c, s, num_x, num_y);
+            if !undecided {
+                prop_assert_eq!(got.to_bits(), want.to_bits(), "c {} s {} nx {} ny {}", c, s, num_x, num_y);
+            }
+        }
+
+        /// One comparison per sensor is the four comparisons.
+        #[test]
+        fn one_comparison_per_sensor(
+            x in edgy(), y in edgy(), c in edgy(), s in edgy(), w in 1.0..150.0f64,
+            h in 1.0..150.0f64, offset in 0.0..10.0f64,
+        ) {
+            let k = Consts {
+                width: w,
+                height: h,
+                reach_x_max: w,
+                reach_y_max: h,
+                reach_min: 0.0,
+                offset,
+                max_forward: 1.0,
+                forward_noise: 0.0,
+                turn_noise: 0.0,
+            };
+            let (p, q) = (offset * (c - s), offset * (c + s));
+            let dark = |px: f64, py: f64| {
+                ((px < 0.0) | (px > w) | (py < 0.0) | (py > h)) as u64
+            };
+            let want = dark(x + p, y + q)
+                | dark(x + q, y + -p) << 1
+                | dark(x - q, y + p) << 2
+                | dark(x - p, y + -q) << 3;
+            prop_assert_eq!(sensors(&k, x, y, c, s), want);
+        }
+    }
+
+    /// Exactly on an edge, and at zero numerators, the one-division exit is undecided.
+    #[test]
+    fn ties_are_undecided() {
+        // Heading +x, a front sensor on y = 0 with no margin: num_y is -0.0, both products 0.
+        assert!(first_exit_one_division(1.0, 0.0, 44.0, -0.0).1);
+        // Both numerators zero.
+        assert!(first_exit_one_division(0.6, 0.8, 0.0, 0.0).1);
+        // Equal products: 3/0.6 = 4/0.8 as reals.
+        assert!(first_exit_one_division(0.5, 0.5, 2.0, 2.0).1);
+        assert!(!first_exit_one_division(0.5, 0.5, 2.0, 3.0).1);
+    }
 
     /// The second draw of `rand`'s `random_range(0..5)` (4 in 2³² RAND moves, too rare for
     /// the property test to meet): generator states whose next output lands in the biased

@@ -187,6 +187,23 @@ fn noiseless_world_stays_on_the_axes() {
     check(&params, &[Policy::random(16)], 3, 20, 300);
 }
 
+/// A forward move whose two exit quotients cannot be ordered before dividing (no margin, a
+/// front sensor exactly on the lower edge, heading +x: the y numerator is -0.0): the lanes
+/// take both divisions there, as the scalar kernel does, and agree with it.
+#[test]
+fn an_undecided_exit_takes_both_divisions() {
+    let params = WorldParams {
+        forward_noise_max: 0.0,
+        turn_noise_max: 0.0,
+        edge_margin: 0.0,
+        start_x: Some(50.0),
+        start_y: Some(6.0),
+        ..WorldParams::default()
+    };
+    let forward = Policy::parse_robot("0=F,1=F,2=F,3=F").unwrap();
+    check(&params, &[forward, Policy::random(16)], 5, 24, 40);
+}
+
 pub fn world_params() -> impl Strategy<Value = WorldParams> {
     (
         (30.0..200.0f64, 30.0..200.0f64, 2.0..25.0f64, 1.0..150.0f64),
