@@ -32,7 +32,10 @@ pub fn evaluation_loop(config: &ExperimentConfig, policy: &Policy, moves: u64) -
 }
 
 /// [`evaluation_loop`] through the lane kernel on instruction set `isa`: the same runs, the
-/// same moves, the same sum of rewards (added lane by lane, so possibly rounded differently).
+/// same moves, the same sum of rewards (each lane's rewards added in its own accumulator,
+/// the accumulators added at the end, so possibly rounded differently; adding the lanes'
+/// rewards into one sum after every move would time a serial chain of 16 additions per
+/// move that is no part of the kernel).
 pub fn lanes_evaluation_loop(
     config: &ExperimentConfig,
     isa: Isa,
@@ -50,11 +53,14 @@ pub fn lanes_evaluation_loop(
             }
         })
         .collect();
-    let mut total = 0.0;
+    let mut totals = [0.0; LANES];
     rollout_lanes_on(isa, &world(config), &runs, per_run, |_, m| {
-        total += m.rewards[..m.count].iter().sum::<f64>();
+        for (i, (total, reward)) in totals.iter_mut().zip(m.rewards).enumerate() {
+            // Padding lanes (from `m.count` on) repeat a run: left out.
+            *total += if i < m.count { *reward } else { 0.0 };
+        }
     });
-    (runs.len() as u64 * per_run, black_box(total))
+    (runs.len() as u64 * per_run, black_box(totals.iter().sum()))
 }
 
 /// Runs learning trial `trial` (its streams) for `moves` moves with `config`'s learner,

@@ -8,7 +8,7 @@
 //! states and rewards are bit for bit those of a scalar world (a property test steps random
 //! configurations with random actions and resets both ways).
 
-use super::kernel::{self, Consts, Lanes, RAND};
+use super::kernel::{self, ALL_RAND, Consts, Lanes};
 use super::{Isa, LANES, words, words_of};
 use crate::env::Step;
 use crate::robot::Action;
@@ -100,7 +100,7 @@ impl RobotBatch {
             cos: [here.cos; LANES],
             sin: [here.sin; LANES],
             state: [here.state; LANES],
-            table: [RAND; LANES * 16],
+            table: [ALL_RAND; LANES],
             world: stream.map(|w| [w; LANES]),
             agent: [[0; LANES]; 4],
             action: [Action::N as u64; LANES],

@@ -21,6 +21,9 @@ pub const LANES: usize = 16;
 /// The policy table entry of a RAND state.
 pub(super) const RAND: u64 = 5;
 
+/// A packed policy table ([`Lanes::table`]) with every state RAND.
+pub(super) const ALL_RAND: u64 = RAND * 0x1111_1111_1111_1111;
+
 /// `2^-53`: the scale of `rand`'s `f64` draws (53 random bits).
 const UNIT: f64 = 1.0 / (1u64 << 53) as f64;
 
@@ -34,8 +37,9 @@ pub(super) struct Lanes {
     pub sin: [f64; LANES],
     /// The sensor state, `0..16`.
     pub state: [u64; LANES],
-    /// Lane `i`'s policy at `16 i + state`: an action index, or [`RAND`].
-    pub table: [u64; LANES * 16],
+    /// Lane `i`'s policy, packed: bits `4 state .. 4 state + 4` of `table[i]` hold the action
+    /// index of `state`, or [`RAND`] (a shift per lane instead of a gather from memory).
+    pub table: [u64; LANES],
     /// The four words of each lane's world (motion noise) and agent (RAND) Xoshiro256++.
     pub world: [[u64; LANES]; 4],
     pub agent: [[u64; LANES]; 4],
@@ -85,19 +89,15 @@ fn range5(out: u64) -> (u64, bool, u64) {
 /// Picks every lane's action: its policy's, or a RAND draw from its agent stream.
 #[inline(always)]
 pub(super) fn choose(l: &mut Lanes) {
-    // The lookup alone (a gather), so that the loop after it is free to vectorise.
-    let mut entry = [0u64; LANES];
-    for (i, e) in entry.iter_mut().enumerate() {
-        *e = l.table[i * 16 + (l.state[i] & 15) as usize];
-    }
     let mut second = [0u64; LANES];
     let mut low = [0u64; LANES];
     for i in 0..LANES {
-        let rand = entry[i] == RAND;
+        let entry = (l.table[i] >> ((l.state[i] & 15) * 4)) & 15;
+        let rand = entry == RAND;
         let (out, next) = xoshiro(lane(&l.agent, i));
         let (drawn, biased, lo) = range5(out);
         set_lane(&mut l.agent, i, rand, next);
-        l.action[i] = if rand { drawn } else { entry[i] };
+        l.action[i] = if rand { drawn } else { entry };
         second[i] = (rand & biased) as u64;
         low[i] = lo;
     }
@@ -498,7 +498,7 @@ mod tests {
                 cos: [1.0; LANES],
                 sin: [0.0; LANES],
                 state: [0; LANES],
-                table: [RAND; LANES * 16],
+                table: [ALL_RAND; LANES],
                 world: [[1; LANES]; 4],
                 agent: [[1; LANES]; 4],
                 action: [0; LANES],

@@ -39,7 +39,7 @@
 mod batch;
 mod kernel;
 
-use kernel::{Consts, Lanes, RAND};
+use kernel::{ALL_RAND, Consts, Lanes, RAND};
 use rand_xoshiro::rand_core::SeedableRng;
 
 use crate::policy::Policy;
@@ -143,7 +143,7 @@ impl Isa {
 ///
 /// # Panics
 ///
-/// If a policy is not over the robot's 16 states.
+/// If a policy is not over the robot's 16 states and 5 actions.
 pub fn rollout_lanes(
     world: &RobotWorld,
     runs: &[LaneRun<'_>],
@@ -157,7 +157,8 @@ pub fn rollout_lanes(
 ///
 /// # Panics
 ///
-/// If this CPU lacks `isa` ([`Isa::available`]), or a policy is not over 16 states.
+/// If this CPU lacks `isa` ([`Isa::available`]), or a policy is not over 16 states and 5
+/// actions.
 pub fn rollout_lanes_on(
     isa: Isa,
     world: &RobotWorld,
@@ -250,7 +251,7 @@ const EMPTY_TALLY: RunTally = RunTally {
 ///
 /// # Panics
 ///
-/// If a policy is not over the robot's 16 states.
+/// If a policy is not over the robot's 16 states and 5 actions.
 pub fn rollout_lanes_tally(
     world: &RobotWorld,
     runs: &[LaneRun<'_>],
@@ -301,7 +302,7 @@ impl LaneTallier {
     ///
     /// # Panics
     ///
-    /// If a policy is not over the robot's 16 states.
+    /// If a policy is not over the robot's 16 states and 5 actions.
     pub fn run(
         &mut self,
         runs: &[LaneRun<'_>],
@@ -324,6 +325,10 @@ impl LaneTallier {
 
 /// What the lane loop does after each move.
 trait Record {
+    /// Whether [`Record::step`] reads the poses before the move (else only their states are
+    /// kept for it, and the poses of [`Step::before`] are zero).
+    const POSES: bool = true;
+
     fn step(&mut self, t: u64, step: &Step<'_>);
 }
 
@@ -341,6 +346,8 @@ struct Tallier<'a, B> {
 }
 
 impl<B: Fn(f64) -> usize> Record for Tallier<'_, B> {
+    const POSES: bool = false;
+
     #[inline(always)]
     fn step(&mut self, _: u64, step: &Step<'_>) {
         let (states, actions, rewards) =
@@ -390,7 +397,7 @@ impl Setup {
             cos: [start.cos_sin().0; LANES],
             sin: [start.cos_sin().1; LANES],
             state: [0; LANES],
-            table: [RAND; LANES * 16],
+            table: [ALL_RAND; LANES],
             world: [[0; LANES]; 4],
             agent: [[0; LANES]; 4],
             action: [0; LANES],
@@ -417,9 +424,11 @@ impl Setup {
                 SensorState::COUNT,
                 "a robot policy has 16 states"
             );
-            for s in 0..SensorState::COUNT {
-                lanes.table[i * 16 + s] = run.policy.get(s).map_or(RAND, |a| a as u64);
-            }
+            lanes.table[i] = (0..SensorState::COUNT).fold(0, |packed, s| {
+                let entry = run.policy.get(s).map_or(RAND, |a| a as u64);
+                assert!(entry <= RAND, "a robot policy's actions are 0..5");
+                packed | entry << (4 * s)
+            });
             for (w, word) in words(run.world_seed).into_iter().enumerate() {
                 lanes.world[w][i] = word;
             }
@@ -485,23 +494,24 @@ impl Step<'_> {
 
 /// Every move of one batch, the lane loops inlined into the caller's instruction set.
 #[inline(always)]
-fn run_batch(
+fn run_batch<R: Record>(
     k: &Consts,
     series: bool,
     both: bool,
     l: &mut Lanes,
     moves: u64,
-    record: &mut impl Record,
+    record: &mut R,
 ) {
     kernel::read_all(k, l);
     let (mut u, mut e, mut sin_e, mut cos_e) =
         ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
+    let pose = |v: &[f64; LANES]| if R::POSES { *v } else { [0.0; LANES] };
     for t in 0..moves {
         let before = Before {
             state: l.state,
-            x: l.x,
-            y: l.y,
-            heading: l.heading,
+            x: pose(&l.x),
+            y: pose(&l.y),
+            heading: pose(&l.heading),
         };
         kernel::choose(l);
         kernel::draw(k, l, &mut u, &mut e);
