@@ -19,6 +19,7 @@ use std::path::Path;
 use std::sync::OnceLock;
 use std::sync::atomic::AtomicBool;
 
+use entrobot_fuzz_support::{Edit, cases};
 use entrobot_lab::analysis::{AnalysisOptions, analyze_bytes, parse_estimator};
 use entrobot_lab::config::{Origin, Sources};
 use entrobot_lab::effects::parse_ladder;
@@ -29,30 +30,6 @@ use entrobot_lab::results::{Invocation, ReproduceDir};
 use entrobot_lab::study::{self, Job, RecordsReader, RunOptions, Shard, parse_plan};
 use entrobot_lab::{ConfigError, ExperimentConfig};
 use proptest::prelude::*;
-use proptest::test_runner::{Config as ProptestConfig, RngSeed};
-
-/// Cases per target: `ENTROBOT_FUZZ_CASES`, else `default` (the bounded run of `cargo test`).
-fn cases(default: u32) -> ProptestConfig {
-    let env = |k: &str| {
-        std::env::var(k)
-            .ok()
-            .and_then(|v| v.trim().parse::<u64>().ok())
-    };
-    let long = env("ENTROBOT_FUZZ_CASES");
-    ProptestConfig {
-        cases: long.map_or(default, |n| n.min(u32::MAX as u64) as u32),
-        // The bounded run of `cargo test` is the same every time; a longer run draws new
-        // inputs unless `ENTROBOT_FUZZ_SEED` fixes them.
-        rng_seed: match (env("ENTROBOT_FUZZ_SEED"), long) {
-            (Some(seed), _) => RngSeed::Fixed(seed),
-            (None, Some(_)) => RngSeed::Random,
-            (None, None) => RngSeed::Fixed(0x656e_7472_6f62_6f74),
-        },
-        // Crashes are kept as named regression tests, not in files beside the tests.
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
-}
 
 /// Fragments inserted by [`mutate`]: separators, quotes, extreme and non-finite numbers,
 /// control characters, non-ASCII text.
@@ -102,71 +79,14 @@ const FRAGMENTS: &[&str] = &[
     "  ",
 ];
 
-/// One edit of a byte string.
-#[derive(Debug, Clone)]
-enum Edit {
-    /// XOR the byte at (position mod len) with a non-zero mask.
-    Flip(usize, u8),
-    /// Cut the text at (position mod len).
-    Truncate(usize),
-    /// Insert a fragment at (position mod (len + 1)).
-    Insert(usize, usize),
-    /// Delete up to `n` bytes from (position mod len).
-    Delete(usize, usize),
-    /// Repeat the line at (position mod lines).
-    DuplicateLine(usize),
-}
-
-fn edit() -> impl Strategy<Value = Edit> {
-    prop_oneof![
-        3 => (any::<usize>(), 1..=255u8).prop_map(|(p, m)| Edit::Flip(p, m)),
-        1 => any::<usize>().prop_map(Edit::Truncate),
-        3 => (any::<usize>(), 0..FRAGMENTS.len()).prop_map(|(p, f)| Edit::Insert(p, f)),
-        2 => (any::<usize>(), 1..40usize).prop_map(|(p, n)| Edit::Delete(p, n)),
-        1 => any::<usize>().prop_map(Edit::DuplicateLine),
-    ]
-}
-
-/// `bytes` with `edits` applied in turn.
-fn mutate(bytes: &[u8], edits: &[Edit]) -> Vec<u8> {
-    let mut b = bytes.to_vec();
-    for e in edits {
-        match *e {
-            Edit::Flip(p, m) if !b.is_empty() => {
-                let i = p % b.len();
-                b[i] ^= m;
-            }
-            Edit::Truncate(p) if !b.is_empty() => b.truncate(p % b.len()),
-            Edit::Insert(p, f) => {
-                let i = p % (b.len() + 1);
-                b.splice(i..i, FRAGMENTS[f].bytes());
-            }
-            Edit::Delete(p, n) if !b.is_empty() => {
-                let i = p % b.len();
-                b.drain(i..(i + n).min(b.len()));
-            }
-            Edit::DuplicateLine(p) => {
-                let lines: Vec<&[u8]> = b.split_inclusive(|&c| c == b'\n').collect();
-                if !lines.is_empty() {
-                    let i = p % lines.len();
-                    let mut out = Vec::with_capacity(b.len() * 2);
-                    for (j, l) in lines.iter().enumerate() {
-                        out.extend_from_slice(l);
-                        if j == i {
-                            out.extend_from_slice(l);
-                        }
-                    }
-                    b = out;
-                }
-            }
-            _ => {}
-        }
-    }
-    b
-}
-
+/// One to four edits inserting [`FRAGMENTS`].
 fn edits() -> impl Strategy<Value = Vec<Edit>> {
-    prop::collection::vec(edit(), 1..5)
+    entrobot_fuzz_support::edits(FRAGMENTS.len(), 4)
+}
+
+/// `bytes` with `edits` applied, inserting [`FRAGMENTS`].
+fn mutate(bytes: &[u8], edits: &[Edit]) -> Vec<u8> {
+    entrobot_fuzz_support::mutate(bytes, edits, FRAGMENTS)
 }
 
 /// An error says what is wrong. (A message may quote user input holding a newline or a

@@ -18,6 +18,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::sync::OnceLock;
 
+use entrobot_fuzz_support::{Edit, cases};
 use entrobot_lab::ExperimentConfig;
 use entrobot_lab::checkpoints::{CheckpointRuns, Checkpoints};
 use entrobot_lab::experiment::reproduce;
@@ -26,30 +27,8 @@ use entrobot_lab::results::checkpoints::write_checkpoints;
 use entrobot_lab::results::reproduce::write_reproduction;
 use entrobot_report::{ReplaySource, Results};
 use proptest::prelude::*;
-use proptest::test_runner::{Config as ProptestConfig, RngSeed};
 
-fn cases(default: u32) -> ProptestConfig {
-    let env = |k: &str| {
-        std::env::var(k)
-            .ok()
-            .and_then(|v| v.trim().parse::<u64>().ok())
-    };
-    let long = env("ENTROBOT_FUZZ_CASES");
-    ProptestConfig {
-        cases: long.map_or(default, |n| n.min(u32::MAX as u64) as u32),
-        // The bounded run of `cargo test` is the same every time; a longer run draws new
-        // inputs unless `ENTROBOT_FUZZ_SEED` fixes them.
-        rng_seed: match (env("ENTROBOT_FUZZ_SEED"), long) {
-            (Some(seed), _) => RngSeed::Fixed(seed),
-            (None, Some(_)) => RngSeed::Random,
-            (None, None) => RngSeed::Fixed(0x656e_7472_6f62_6f74),
-        },
-        // Crashes are kept as named regression tests, not in files beside the tests.
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
-}
-
+/// Fragments inserted by [`mutate`].
 const FRAGMENTS: &[&str] = &[
     ",",
     "\n",
@@ -72,67 +51,14 @@ const FRAGMENTS: &[&str] = &[
     "999999999",
 ];
 
-#[derive(Debug, Clone)]
-enum Edit {
-    Flip(usize, u8),
-    Truncate(usize),
-    Insert(usize, usize),
-    Delete(usize, usize),
-    DuplicateLine(usize),
-}
-
+/// One to three edits inserting [`FRAGMENTS`].
 fn edits() -> impl Strategy<Value = Vec<Edit>> {
-    let edit = prop_oneof![
-        3 => (any::<usize>(), 1..=255u8).prop_map(|(p, m)| Edit::Flip(p, m)),
-        1 => any::<usize>().prop_map(Edit::Truncate),
-        3 => (any::<usize>(), 0..FRAGMENTS.len()).prop_map(|(p, f)| Edit::Insert(p, f)),
-        2 => (any::<usize>(), 1..40usize).prop_map(|(p, n)| Edit::Delete(p, n)),
-        1 => any::<usize>().prop_map(Edit::DuplicateLine),
-    ];
-    prop::collection::vec(edit, 1..4)
+    entrobot_fuzz_support::edits(FRAGMENTS.len(), 3)
 }
 
+/// `bytes` with `edits` applied, inserting [`FRAGMENTS`].
 fn mutate(bytes: &[u8], edits: &[Edit]) -> Vec<u8> {
-    let mut b = bytes.to_vec();
-    for e in edits {
-        match *e {
-            Edit::Flip(p, m) if !b.is_empty() => {
-                let i = p % b.len();
-                b[i] ^= m;
-            }
-            Edit::Truncate(p) if !b.is_empty() => b.truncate(p % b.len()),
-            Edit::Insert(p, f) => {
-                let i = p % (b.len() + 1);
-                b.splice(i..i, FRAGMENTS[f].bytes());
-            }
-            Edit::Delete(p, n) if !b.is_empty() => {
-                let i = p % b.len();
-                b.drain(i..(i + n).min(b.len()));
-            }
-            Edit::DuplicateLine(p) => {
-                let lines: Vec<Vec<u8>> = b
-                    .split_inclusive(|&c| c == b'\n')
-                    .map(<[u8]>::to_vec)
-                    .collect();
-                if !lines.is_empty() {
-                    let i = p % lines.len();
-                    b = lines
-                        .iter()
-                        .enumerate()
-                        .flat_map(|(j, l)| {
-                            if j == i {
-                                [l.clone(), l.clone()].concat()
-                            } else {
-                                l.clone()
-                            }
-                        })
-                        .collect();
-                }
-            }
-            _ => {}
-        }
-    }
-    b
+    entrobot_fuzz_support::mutate(bytes, edits, FRAGMENTS)
 }
 
 const REPRODUCE_FILES: [&str; 7] = [

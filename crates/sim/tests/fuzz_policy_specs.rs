@@ -13,31 +13,9 @@
 //! ENTROBOT_FUZZ_CASES=200000 cargo test --release -p entrobot-sim --test fuzz_policy_specs
 //! ```
 
+use entrobot_fuzz_support::cases;
 use entrobot_sim::{Policy, SensorState};
 use proptest::prelude::*;
-use proptest::test_runner::{Config as ProptestConfig, RngSeed};
-
-fn cases(default: u32) -> ProptestConfig {
-    let env = |k: &str| {
-        std::env::var(k)
-            .ok()
-            .and_then(|v| v.trim().parse::<u64>().ok())
-    };
-    let long = env("ENTROBOT_FUZZ_CASES");
-    ProptestConfig {
-        cases: long.map_or(default, |n| n.min(u32::MAX as u64) as u32),
-        // The bounded run of `cargo test` is the same every time; a longer run draws new
-        // inputs unless `ENTROBOT_FUZZ_SEED` fixes them.
-        rng_seed: match (env("ENTROBOT_FUZZ_SEED"), long) {
-            (Some(seed), _) => RngSeed::Fixed(seed),
-            (None, Some(_)) => RngSeed::Random,
-            (None, None) => RngSeed::Fixed(0x656e_7472_6f62_6f74),
-        },
-        // Crashes are kept as named regression tests, not in files beside the tests.
-        failure_persistence: None,
-        ..ProptestConfig::default()
-    }
-}
 
 /// Pieces of specifications: states, actions, separators and odd text.
 const PIECES: &[&str] = &[
