@@ -278,7 +278,9 @@ pub(super) fn apply(
     // order of the two quotients is known before dividing; lanes moving forward where it is
     // not (a tie: a numerator of zero, say) take both divisions, as the scalar kernel does.
     let mut edge = [0.0; LANES];
-    let mut undecided = [false; LANES];
+    // 0 or 1 per lane, as words: OR-ed together in vector registers below (a `bool` array
+    // read back as one wide load would wait for its narrow stores).
+    let mut undecided = [0u64; LANES];
     for i in 0..LANES {
         let forward = (l.action[i] == 0) & (l.state[i] & 3 == 0);
         let (x, y, c, s) = (l.x[i], l.y[i], l.cos[i], l.sin[i]);
@@ -290,11 +292,11 @@ pub(super) fn apply(
             let (num_x, num_y) = exit_numerators(k, c, s, fl, fr);
             let (e, tie) = first_exit_one_division(c, s, num_x, num_y);
             edge[i] = e;
-            undecided[i] = forward & tie;
+            undecided[i] = (forward & tie) as u64;
         }
     }
-    if !both && undecided.iter().any(|&u| u) {
-        for i in (0..LANES).filter(|&i| undecided[i]) {
+    if !both && undecided.iter().fold(0, |a, &b| a | b) != 0 {
+        for i in (0..LANES).filter(|&i| undecided[i] != 0) {
             let (x, y, c, s) = (l.x[i], l.y[i], l.cos[i], l.sin[i]);
             let (p, q) = (k.offset * (c - s), k.offset * (c + s));
             let (num_x, num_y) = exit_numerators(k, c, s, (x + p, y + q), (x + q, y - p));
