@@ -19,7 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::experiment::EvaluatedPolicy;
 use crate::findings::{self, PolicyPoint};
 use crate::measures::{Measure, RunMeasures};
-use crate::stats::{Estimate, Z95};
+use crate::stats::{Estimate, Welford, Z95};
 
 /// A power ladder that cannot be used.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -143,27 +143,16 @@ impl<'a> PolicyRuns<'a> {
             first_move: self.first_move,
             // The same fold as `PolicyEvaluation::estimates`, so the point at `r` equals the
             // point of a study with `runs = r` bit for bit.
-            measures: Measure::ALL.map(|m| Estimate::of(runs.iter().map(|x| x.get(m)))),
+            measures: RunMeasures::estimates(runs),
             predicted_h_action: self.predicted_h_action,
             fr_action: self.fr_action,
         }
     }
 
-    fn estimate(&self, m: Measure, which: Runs) -> Estimate {
-        let values = self.runs.iter().map(|x| x.get(m));
-        match which {
-            Runs::All => Estimate::of(values),
-            Runs::Even => Estimate::of(values.step_by(2)),
-            Runs::Odd => Estimate::of(values.skip(1).step_by(2)),
-        }
+    /// The estimate of `m` over the odd runs (`1, 3, …`).
+    fn odd_estimate(&self, m: Measure) -> Estimate {
+        Estimate::of(self.runs.iter().map(|x| x.get(m)).skip(1).step_by(2))
     }
-}
-
-#[derive(Clone, Copy)]
-enum Runs {
-    All,
-    Even,
-    Odd,
 }
 
 /// C1, C2s, C2a, C3, C4, C5, C6 decided as in SPEC §9 on runs `0 … r−1` of every policy
@@ -176,11 +165,41 @@ pub fn findings_at(policies: &[PolicyRuns], r: usize) -> [Option<bool>; 7] {
 /// The findings at every rung of `ladder` below `n` (the rung `n` is the trial's own
 /// findings, kept once in the record).
 pub fn power_findings(policies: &[PolicyRuns], ladder: &[u64], n: u64) -> Vec<[Option<bool>; 7]> {
-    ladder
+    let rungs: Vec<usize> = ladder
         .iter()
         .filter(|&&r| r < n)
-        .map(|&r| findings_at(policies, r as usize))
-        .collect()
+        .map(|&r| r as usize)
+        .collect();
+    // Every rung's points in one pass over each policy's runs: the estimate of runs
+    // `0 … r−1` is the running estimate after `r` runs, the same fold as `point_at`'s.
+    let mut points: Vec<Vec<PolicyPoint>> = rungs
+        .iter()
+        .map(|_| Vec::with_capacity(policies.len()))
+        .collect();
+    let mut order: Vec<usize> = (0..rungs.len()).collect();
+    order.sort_by_key(|&i| rungs[i]);
+    for p in policies {
+        let mut acc = [Welford::default(); Measure::COUNT];
+        let mut pushed = 0;
+        for &i in &order {
+            // Increasing in `order`, so each run is pushed once.
+            let r = rungs[i].min(p.runs.len());
+            for run in &p.runs[pushed..r] {
+                for (a, &x) in acc.iter_mut().zip(&run.0) {
+                    a.push(x);
+                }
+            }
+            pushed = r;
+            points[i].push(PolicyPoint {
+                number: p.number,
+                first_move: p.first_move,
+                measures: acc.map(|a| a.estimate()),
+                predicted_h_action: p.predicted_h_action,
+                fr_action: p.fr_action,
+            });
+        }
+    }
+    points.iter().map(|ps| findings::holds(ps)).collect()
 }
 
 /// What an effect measures.
@@ -322,30 +341,56 @@ fn se_of_difference(a: &Estimate, b: &Estimate) -> Option<f64> {
     }
 }
 
+/// What the effects read of one policy's runs, computed once: every measure's estimate over
+/// all runs and over the even runs (each the same fold as [`Estimate::of`] of those values).
+struct Folded {
+    all: [Estimate; Measure::COUNT],
+    even: [Estimate; Measure::COUNT],
+}
+
+impl Folded {
+    fn of(p: &PolicyRuns) -> Folded {
+        // The running estimates of every measure side by side, in one pass over the runs.
+        let mut all = [Welford::default(); Measure::COUNT];
+        let mut even = [Welford::default(); Measure::COUNT];
+        for (i, run) in p.runs.iter().enumerate() {
+            for (a, &x) in all.iter_mut().zip(&run.0) {
+                a.push(x);
+            }
+            if i % 2 == 0 {
+                for (a, &x) in even.iter_mut().zip(&run.0) {
+                    a.push(x);
+                }
+            }
+        }
+        Folded {
+            all: all.map(|a| a.estimate()),
+            even: even.map(|a| a.estimate()),
+        }
+    }
+}
+
 /// The learning effect `X̄_K − X̄_1` over all runs.
-fn learning(policies: &[PolicyRuns], m: Measure) -> Effect {
-    let (first, last) = (&policies[0], &policies[policies.len() - 1]);
-    let (e1, ek) = (first.estimate(m, Runs::All), last.estimate(m, Runs::All));
+fn learning(folded: &[Folded], m: Measure) -> Effect {
+    let (first, last) = (&folded[0], &folded[folded.len() - 1]);
+    let (e1, ek) = (&first.all[m.index()], &last.all[m.index()]);
     Effect {
         value: Some(ek.mean - e1.mean),
         // One policy: the final policy is the first, and the difference is exactly 0.
-        se: se_of_difference(&e1, &ek).map(|s| if policies.len() == 1 { 0.0 } else { s }),
+        se: se_of_difference(e1, ek).map(|s| if folded.len() == 1 { 0.0 } else { s }),
     }
 }
 
 /// The cross-fitted extreme: choose on the even runs, measure on the odd ones. `lowest`
 /// gives `X̄_K − X̄_{k*}` (rebound), otherwise `X̄_{k*} − X̄_K` (dip).
-fn cross_fitted(policies: &[PolicyRuns], m: Measure, lowest: bool) -> Effect {
+fn cross_fitted(policies: &[PolicyRuns], folded: &[Folded], m: Measure, lowest: bool) -> Effect {
     let n = policies[0].runs.len();
     if n < 2 {
         return Effect::default();
     }
     let n_odd = n / 2;
     let last = policies.len() - 1;
-    let chosen = first_extreme(
-        policies.iter().map(|p| p.estimate(m, Runs::Even).mean),
-        lowest,
-    );
+    let chosen = first_extreme(folded.iter().map(|f| f.even[m.index()].mean), lowest);
     if chosen == last {
         return Effect {
             value: Some(0.0),
@@ -353,8 +398,8 @@ fn cross_fitted(policies: &[PolicyRuns], m: Measure, lowest: bool) -> Effect {
         };
     }
     let (ek, ec) = (
-        policies[last].estimate(m, Runs::Odd),
-        policies[chosen].estimate(m, Runs::Odd),
+        policies[last].odd_estimate(m),
+        policies[chosen].odd_estimate(m),
     );
     let value = if lowest {
         ek.mean - ec.mean
@@ -368,11 +413,10 @@ fn cross_fitted(policies: &[PolicyRuns], m: Measure, lowest: bool) -> Effect {
 }
 
 /// The same-runs extreme: choose and measure on all runs.
-fn same_runs(policies: &[PolicyRuns], m: Measure, lowest: bool) -> Effect {
-    let estimates: Vec<Estimate> = policies.iter().map(|p| p.estimate(m, Runs::All)).collect();
-    let last = estimates.len() - 1;
-    let chosen = first_extreme(estimates.iter().map(|e| e.mean), lowest);
-    let (ek, ec) = (&estimates[last], &estimates[chosen]);
+fn same_runs(folded: &[Folded], m: Measure, lowest: bool) -> Effect {
+    let last = folded.len() - 1;
+    let chosen = first_extreme(folded.iter().map(|f| f.all[m.index()].mean), lowest);
+    let (ek, ec) = (&folded[last].all[m.index()], &folded[chosen].all[m.index()]);
     let value = if lowest {
         ek.mean - ec.mean
     } else {
@@ -391,12 +435,14 @@ pub fn trial_effects(policies: &[PolicyRuns]) -> [Effect; EFFECT_COUNT] {
     assert!(!policies.is_empty(), "a trial has at least one policy");
     let n = policies[0].runs.len();
     debug_assert!(policies.iter().all(|p| p.runs.len() == n));
+    let folded: Vec<Folded> = policies.iter().map(Folded::of).collect();
+    let f = &folded[..];
     EFFECTS.map(|kind| match kind {
-        EffectKind::Learning(m) => learning(policies, m),
-        EffectKind::Rebound(m) => cross_fitted(policies, m, true),
-        EffectKind::RewardDip => cross_fitted(policies, Measure::TotalReward, false),
-        EffectKind::ReboundSameRuns(m) => same_runs(policies, m, true),
-        EffectKind::RewardDipSameRuns => same_runs(policies, Measure::TotalReward, false),
+        EffectKind::Learning(m) => learning(f, m),
+        EffectKind::Rebound(m) => cross_fitted(policies, f, m, true),
+        EffectKind::RewardDip => cross_fitted(policies, f, Measure::TotalReward, false),
+        EffectKind::ReboundSameRuns(m) => same_runs(f, m, true),
+        EffectKind::RewardDipSameRuns => same_runs(f, Measure::TotalReward, false),
     })
 }
 
@@ -695,6 +741,44 @@ mod tests {
         let rungs = power_findings(&ps, &[1, 2, 6], 6);
         assert_eq!(rungs.len(), 2);
         assert_eq!(rungs[1], findings_at(&ps, 2));
+    }
+
+    #[test]
+    fn power_findings_are_the_findings_at_each_rung() {
+        // Policies whose measures differ run by run and measure by measure, so that the
+        // findings change along the ladder; rungs unsorted, repeated, at and above the runs.
+        let mut g = Normal(11);
+        for trial in 0..200 {
+            let k = 1 + trial % 7;
+            let all: Vec<Vec<RunMeasures>> = (0..k)
+                .map(|p| {
+                    (0..12)
+                        .map(|_| {
+                            RunMeasures(std::array::from_fn(|m| {
+                                2.0 - 0.1 * p as f64 * (m % 3) as f64 + 0.3 * g.next()
+                            }))
+                        })
+                        .collect()
+                })
+                .collect();
+            let mut ps = policies(&all);
+            for (i, p) in ps.iter_mut().enumerate() {
+                p.fr_action = [Some(3), Some(1), None][i % 3];
+                p.predicted_h_action = 1.5 + 0.2 * i as f64;
+            }
+            let ladder = [5, 1, 12, 2, 5, 11, 3, 20];
+            let expected: Vec<[Option<bool>; 7]> = ladder
+                .iter()
+                .filter(|&&r| r < 12)
+                .map(|&r| findings_at(&ps, r as usize))
+                .collect();
+            assert_eq!(power_findings(&ps, &ladder, 12), expected);
+            assert_eq!(power_findings(&ps, &ladder, 40).len(), ladder.len());
+            assert_eq!(
+                *power_findings(&ps, &ladder, 40).last().unwrap(),
+                findings_at(&ps, 12)
+            );
+        }
     }
 
     #[test]

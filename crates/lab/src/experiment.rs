@@ -5,6 +5,7 @@
 use std::time::Instant;
 
 use entrobot_sim::lanes::{LANES, LaneRun, LaneTallier, rollout_lanes, rollout_lanes_tally};
+use entrobot_sim::seeding::RunSeeds;
 use entrobot_sim::{
     AnyLearner, Environment, LearningTrial, Policy, PolicyHistory, PolicyRecord, Pose, RobotWorld,
     RolloutStep, SensorState, StreamKind, StreamPath, rollout, stream, stream_seed,
@@ -13,10 +14,13 @@ use rayon::prelude::*;
 
 use crate::config::{EvaluatedPolicies, ExperimentConfig};
 use crate::findings::{self, Finding, PolicyPoint};
-use crate::measures::{
-    Measure, Prediction, RunCounts, RunMeasures, SequenceMeasure, SequenceMeasures, predict,
-};
-use crate::stats::{Estimate, Welford};
+use crate::measures::{Measure, Prediction, RunCounts, RunMeasures, predict};
+use crate::stats::Welford;
+
+mod evaluation;
+mod tally;
+
+pub use evaluation::{EvaluationSummary, PolicyEvaluation};
 
 /// Runs learning trial `trial` of `config` (seeded from `(config.seed, trial)`). The
 /// configuration must be valid.
@@ -99,32 +103,6 @@ pub fn learning_history(config: &ExperimentConfig, trial: u64) -> LearningTrial<
 /// batches, enough to keep every thread busy.
 pub const EVALUATION_BLOCK: u64 = LANES as u64 * 1024;
 
-/// What `entrobot evaluate` prints of a policy's evaluation: every measure's estimate and the
-/// pooled state counts, without the runs.
-#[derive(Debug, Clone, PartialEq)]
-pub struct EvaluationSummary {
-    /// Every measure's estimate, indexed by [`Measure::index`].
-    pub estimates: [Estimate; Measure::COUNT],
-    /// How often each state was met, pooled over all runs.
-    pub state_counts: [u64; SensorState::COUNT],
-}
-
-impl EvaluationSummary {
-    /// Mean and spread of `m` over the runs.
-    pub fn estimate(&self, m: Measure) -> Estimate {
-        self.estimates[m.index()]
-    }
-}
-
-impl From<&PolicyEvaluation> for EvaluationSummary {
-    fn from(e: &PolicyEvaluation) -> EvaluationSummary {
-        EvaluationSummary {
-            estimates: e.estimates(),
-            state_counts: e.state_counts,
-        }
-    }
-}
-
 /// Evaluates policy `number` of trial `trial` over `config.evaluation.runs` frozen runs,
 /// aggregating the runs as they finish ([`EVALUATION_BLOCK`] at a time): memory does not
 /// grow with the runs. The same estimates as [`evaluate_policies`], bit for bit (the runs
@@ -139,35 +117,32 @@ pub fn evaluate_streamed(
     let world = world(config);
     let mut acc = [Welford::default(); Measure::COUNT];
     let mut state_counts = [0u64; SensorState::COUNT];
+    let seeds = RunSeeds::new(config.seed, evaluation_path(config, trial, number, 0));
     let mut start = 0;
     while start < runs {
         let end = runs.min(start + EVALUATION_BLOCK);
         let items: Vec<LaneRun> = (start..end)
-            .map(|run| {
-                let path = evaluation_path(config, trial, number, run);
-                LaneRun {
-                    policy,
-                    world_seed: stream_seed(config.seed, StreamKind::World, path),
-                    agent_seed: stream_seed(config.seed, StreamKind::Agent, path),
-                }
+            .map(|run| LaneRun {
+                policy,
+                world_seed: seeds.world(run),
+                agent_seed: seeds.agent(run),
             })
             .collect();
-        let counts: Vec<RunCounts> = items
+        let counts: Vec<_> = items
             .par_chunks(LANES)
             .flat_map_iter(|chunk| {
                 let mut counts = Vec::with_capacity(chunk.len());
                 rollout_lanes_tally(&world, chunk, moves, RunCounts::tally_bin, |_, t| {
-                    counts.push(RunCounts::from_tally(t))
+                    counts.push(RunCounts::tally_measures(t))
                 });
                 counts
             })
             .collect();
-        for c in &counts {
-            let m = c.measures();
+        for (m, states) in &counts {
             for (a, &x) in acc.iter_mut().zip(&m.0) {
                 a.push(x);
             }
-            for (t, x) in state_counts.iter_mut().zip(c.states()) {
+            for (t, x) in state_counts.iter_mut().zip(states) {
                 *t += x;
             }
         }
@@ -255,59 +230,6 @@ pub fn evaluation_counts(
     counts
 }
 
-/// The evaluation of one policy over `config.evaluation.runs` frozen runs.
-#[derive(Debug, Clone)]
-pub struct PolicyEvaluation {
-    /// The measures of every run, in run order.
-    pub runs: Vec<RunMeasures>,
-    /// The sequence measures of every run, in run order (empty unless requested).
-    pub sequences: Vec<SequenceMeasures>,
-    /// How often each state was met, pooled over all runs.
-    pub state_counts: [u64; SensorState::COUNT],
-    /// Every measure's estimate over `runs`, computed once (a study asks for them several
-    /// times per policy).
-    estimates: [Estimate; Measure::COUNT],
-}
-
-impl PolicyEvaluation {
-    /// The evaluation made of these runs' measures, sequence measures and pooled state
-    /// counts.
-    pub fn new(
-        runs: Vec<RunMeasures>,
-        sequences: Vec<SequenceMeasures>,
-        state_counts: [u64; SensorState::COUNT],
-    ) -> PolicyEvaluation {
-        let estimates = Measure::ALL.map(|m| Estimate::of(runs.iter().map(|r| r.get(m))));
-        PolicyEvaluation {
-            runs,
-            sequences,
-            state_counts,
-            estimates,
-        }
-    }
-
-    /// Mean and spread of `m` over the runs (as the evaluation was made).
-    pub fn estimate(&self, m: Measure) -> Estimate {
-        self.estimates[m.index()]
-    }
-
-    /// Every measure's estimate, indexed by [`Measure::index`].
-    pub fn estimates(&self) -> [Estimate; Measure::COUNT] {
-        self.estimates
-    }
-
-    /// Mean and spread of the sequence measure `m` over the runs (`None` if not computed).
-    pub fn sequence_estimate(&self, m: SequenceMeasure) -> Option<Estimate> {
-        let i = SequenceMeasure::ALL.iter().position(|&x| x == m)?;
-        (!self.sequences.is_empty()).then(|| Estimate::of(self.sequences.iter().map(|r| r.0[i])))
-    }
-
-    /// The first run's measures: the paper's single-run values.
-    pub fn first(&self) -> &RunMeasures {
-        &self.runs[0]
-    }
-}
-
 /// Evaluates several policies of trial `trial` (given with their numbers), each over
 /// `config.evaluation.runs` runs, in parallel. The result is in input order and does not
 /// depend on the number of threads.
@@ -337,19 +259,49 @@ fn lane_runs<'a>(
     policies: &[(u64, &'a Policy)],
 ) -> Vec<LaneRun<'a>> {
     let runs = config.evaluation.runs;
-    policies
-        .iter()
-        .flat_map(|&(number, policy)| {
-            (0..runs).map(move |run| {
-                let path = evaluation_path(config, trial, number, run);
-                LaneRun {
-                    policy,
-                    world_seed: stream_seed(config.seed, StreamKind::World, path),
-                    agent_seed: stream_seed(config.seed, StreamKind::Agent, path),
-                }
-            })
-        })
-        .collect()
+    let mut out = Vec::with_capacity(policies.len() * runs as usize);
+    for &(number, policy) in policies {
+        let seeds = RunSeeds::new(config.seed, evaluation_path(config, trial, number, 0));
+        out.extend((0..runs).map(|run| LaneRun {
+            policy,
+            world_seed: seeds.world(run),
+            agent_seed: seeds.agent(run),
+        }));
+    }
+    out
+}
+
+/// [`evaluate_policies`] on the calling thread, its lanes set up once per thread: the same
+/// evaluations bit for bit (a study, whose trials run in parallel, evaluates this way).
+fn evaluate_here(
+    config: &ExperimentConfig,
+    trial: u64,
+    policies: &[(u64, &Policy)],
+) -> Vec<PolicyEvaluation> {
+    let runs = config.evaluation.runs as usize;
+    let items = lane_runs(config, trial, policies);
+    let mut out = Vec::with_capacity(policies.len());
+    let mut measures = Vec::new();
+    let mut state_counts = [0u64; SensorState::COUNT];
+    let moves = config.evaluation.moves;
+    tally::tally_here(&config.world, &items, moves, |_, m, states| {
+        if measures.is_empty() {
+            measures.reserve_exact(runs);
+        }
+        measures.push(m);
+        for (t, x) in state_counts.iter_mut().zip(states) {
+            *t += x;
+        }
+        if measures.len() == runs {
+            let counts = std::mem::take(&mut state_counts);
+            out.push(PolicyEvaluation::new(
+                std::mem::take(&mut measures),
+                Vec::new(),
+                counts,
+            ));
+        }
+    });
+    out
 }
 
 /// [`evaluate_policies_with`], also returning every move of each policy's first run if
@@ -385,8 +337,7 @@ pub fn evaluate_and_record(
                 |tallier, chunk| {
                     let mut out = Vec::with_capacity(chunk.len());
                     tallier.run(chunk, moves, RunCounts::tally_bin, |_, t| {
-                        let counts = RunCounts::from_tally(t);
-                        out.push((counts.measures(), counts.states()));
+                        out.push(RunCounts::tally_measures(t));
                     });
                     out
                 },
@@ -564,6 +515,9 @@ pub(crate) fn reproduce_inner(
     trajectories: bool,
     explain: bool,
 ) -> Reproduction {
+    if !trajectories && !explain {
+        return study_trial(config, trial);
+    }
     match reproduce_checked(config, trial, trajectories, explain, |_| Ok::<(), ()>(())) {
         Ok(r) => r,
         Err(()) => unreachable!("the check accepts every trial"),
@@ -591,21 +545,70 @@ pub fn reproduce_checked<E>(
         .collect();
     let (evaluations, paths) =
         evaluate_and_record(config, trial, &inputs, trajectories, trajectories);
-    let policies: Vec<EvaluatedPolicy> = records
+    let policies = evaluated(records.clone(), evaluations, paths, &learning.visited);
+    Ok(assemble(
+        config,
+        trial,
+        learning,
+        policies,
+        explain,
+        [t0, t1],
+    ))
+}
+
+/// A study's trial: [`reproduce_with`] without trajectories, without the evidence texts of
+/// the findings and without the learning trial's moves (`learning.steps` is empty, as from
+/// [`learning_history`]), its runs evaluated on the calling thread (a study runs its trials
+/// in parallel). Every other result is the same, bit for bit.
+fn study_trial(config: &ExperimentConfig, trial: u64) -> Reproduction {
+    let t0 = Instant::now();
+    let learning = learning_history(config, trial);
+    let t1 = Instant::now();
+    let records = evaluated_records(config, &learning.history);
+    let inputs: Vec<(u64, &Policy)> = records
         .iter()
+        .map(|r| (r.number as u64, &r.policy))
+        .collect();
+    let evaluations = evaluate_here(config, trial, &inputs);
+    let paths = std::iter::repeat_with(Vec::new);
+    let policies = evaluated(records, evaluations, paths, &learning.visited);
+    assemble(config, trial, learning, policies, false, [t0, t1])
+}
+
+/// The evaluated policies of a reproduction, each record with its evaluation and trajectory.
+fn evaluated(
+    records: Vec<PolicyRecord>,
+    evaluations: Vec<PolicyEvaluation>,
+    paths: impl IntoIterator<Item = Vec<RolloutStep<Pose>>>,
+    visited: &[bool],
+) -> Vec<EvaluatedPolicy> {
+    records
+        .into_iter()
         .zip(evaluations)
         .zip(paths)
         .map(|((record, evaluation), trajectory)| EvaluatedPolicy {
-            prediction: predict(&record.policy, &learning.visited),
-            record: record.clone(),
+            prediction: predict(&record.policy, visited),
+            record,
             evaluation,
             trajectory,
         })
-        .collect();
+        .collect()
+}
+
+/// The reproduction of these evaluated policies, with its findings (evidence texts only if
+/// `explain`) and the time since `t0` (learning until `t1`, evaluation since).
+fn assemble(
+    config: &ExperimentConfig,
+    trial: u64,
+    learning: LearningTrial<Pose>,
+    policies: Vec<EvaluatedPolicy>,
+    explain: bool,
+    [t0, t1]: [Instant; 2],
+) -> Reproduction {
     let points: Vec<PolicyPoint> = policies.iter().map(EvaluatedPolicy::point).collect();
     let findings = findings::decide_with(&points, explain);
     let t2 = Instant::now();
-    Ok(Reproduction {
+    Reproduction {
         config: config.clone(),
         trial,
         learning,
@@ -615,12 +618,13 @@ pub fn reproduce_checked<E>(
             learning_s: (t1 - t0).as_secs_f64(),
             evaluation_s: (t2 - t1).as_secs_f64(),
         },
-    })
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::stats::Estimate;
 
     #[test]
     fn a_streamed_evaluation_is_the_evaluation_bit_for_bit() {
@@ -636,6 +640,75 @@ mod tests {
                 .unwrap();
             let streamed = evaluate_streamed(&config, 0, 3, &policy);
             assert_eq!(streamed, EvaluationSummary::from(&whole));
+        }
+    }
+
+    /// The results of a reproduction a study keeps, in a comparable form.
+    #[allow(clippy::type_complexity)]
+    fn kept(
+        r: &Reproduction,
+    ) -> (
+        PolicyHistory,
+        Vec<bool>,
+        Vec<(
+            PolicyRecord,
+            Vec<RunMeasures>,
+            [u64; 16],
+            [Estimate; 6],
+            Prediction,
+        )>,
+        Vec<Option<bool>>,
+    ) {
+        let policies = r
+            .policies
+            .iter()
+            .map(|p| {
+                assert!(p.trajectory.is_empty() && p.evaluation.sequences.is_empty());
+                (
+                    p.record.clone(),
+                    p.evaluation.runs.clone(),
+                    p.evaluation.state_counts,
+                    p.evaluation.estimates(),
+                    p.prediction,
+                )
+            })
+            .collect();
+        let holds = r.findings.iter().map(|f| f.holds).collect();
+        (
+            r.learning.history.clone(),
+            r.learning.visited.clone(),
+            policies,
+            holds,
+        )
+    }
+
+    #[test]
+    fn a_study_trial_is_the_reproduction_bit_for_bit() {
+        // Two worlds in turn on one thread (the lanes set up again for each), 0.0 and -0.0
+        // told apart, both kinds of evaluated policies, runs not a whole number of lanes.
+        let mut configs = Vec::new();
+        for policies in [EvaluatedPolicies::History, EvaluatedPolicies::Checkpoints] {
+            for (noise, heading) in [(0.06, 0.0), (0.3, -0.0), (0.06, 0.0)] {
+                let mut config = ExperimentConfig::default();
+                config.evaluation.policies = policies;
+                config.evaluation.runs = 7;
+                config.evaluation.moves = 50;
+                config.world.turn_noise_max = noise;
+                config.world.start_heading = heading;
+                configs.push(config);
+            }
+        }
+        for config in &configs {
+            for trial in [0, 5] {
+                let whole =
+                    match reproduce_checked(config, trial, false, false, |_| Ok::<_, ()>(())) {
+                        Ok(r) => r,
+                        Err(()) => unreachable!(),
+                    };
+                let study = reproduce_inner(config, trial, false, false);
+                assert!(study.learning.steps.is_empty());
+                assert_eq!(kept(&study), kept(&whole));
+            }
         }
     }
 

@@ -6,6 +6,8 @@ use entrobot_info::plugin_entropy;
 use entrobot_sim::lanes::RunTally;
 use entrobot_sim::{Action, Policy, SensorState};
 
+use crate::stats::{Estimate, Welford};
+
 /// A binning of the continuous reward.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RewardBinning {
@@ -137,6 +139,22 @@ impl RunMeasures {
     /// The value of `m`.
     pub fn get(&self, m: Measure) -> f64 {
         self.0[m.index()]
+    }
+
+    /// Every measure's estimate over `runs`, indexed by [`Measure::index`]: bit for bit
+    /// [`Estimate::of`] of each measure's values in run order, the measures' running
+    /// estimates updated side by side in one pass (their divisions overlap instead of
+    /// waiting on one another).
+    pub fn estimates<'a>(
+        runs: impl IntoIterator<Item = &'a RunMeasures>,
+    ) -> [Estimate; Measure::COUNT] {
+        let mut acc = [Welford::default(); Measure::COUNT];
+        for run in runs {
+            for (a, &x) in acc.iter_mut().zip(&run.0) {
+                a.push(x);
+            }
+        }
+        acc.map(|a| a.estimate())
     }
 }
 
@@ -286,6 +304,32 @@ impl RunCounts {
         }
     }
 
+    /// The measures and state counts of a run the lane kernel tallied: bit for bit
+    /// [`RunCounts::from_tally`]'s [`RunCounts::measures`] and [`RunCounts::states`], in one
+    /// pass over the tally without building the counts (a study reduces every run this way).
+    pub fn tally_measures(t: &RunTally) -> (RunMeasures, [u64; SensorState::COUNT]) {
+        let mut states = [0u64; SensorState::COUNT];
+        let mut actions = [0u64; Action::COUNT];
+        for (row, n) in t.pairs.chunks_exact(Action::COUNT).zip(&mut states) {
+            for (o, &c) in actions.iter_mut().zip(row) {
+                *o += c;
+            }
+            *n = row.iter().sum();
+        }
+        let r2: [u64; RewardBinning::R2.bins()] = std::array::from_fn(|b| t.bins[b]);
+        let positive: u64 = r2[1..].iter().sum();
+        let r0 = [r2[0], positive];
+        let r1 = [r2[0], r2[1] + r2[2], positive - r2[1] - r2[2]];
+        let mut m = RunMeasures::default();
+        m.0[Measure::TotalReward.index()] = t.total_reward;
+        m.0[Measure::HState.index()] = plugin_entropy(&states);
+        m.0[Measure::HAction.index()] = plugin_entropy(&actions);
+        m.0[Measure::HR0.index()] = plugin_entropy(&r0);
+        m.0[Measure::HR1.index()] = plugin_entropy(&r1);
+        m.0[Measure::HR2.index()] = plugin_entropy(&r2);
+        (m, states)
+    }
+
     /// The R2 bin of a reward, for [`rollout_lanes_tally`].
     ///
     /// [`rollout_lanes_tally`]: entrobot_sim::lanes::rollout_lanes_tally
@@ -406,24 +450,25 @@ pub struct Prediction {
 /// The uniform-state prediction for `policy` over the states marked in `visited`
 /// (`π(a|s)` is 1 for the policy's action, 1/5 for each action in a RAND state).
 pub fn predict(policy: &Policy, visited: &[bool]) -> Prediction {
-    let states: Vec<usize> = (0..visited.len()).filter(|&s| visited[s]).collect();
-    if states.is_empty() {
-        return Prediction {
-            h_action: 0.0,
-            h_state: 0.0,
-        };
-    }
     // Work in counts of 1/5: each state contributes 5 to its action, or 1 to each action.
     let mut weights = [0u64; Action::COUNT];
-    for &s in &states {
+    let mut states = 0usize;
+    for s in (0..visited.len()).filter(|&s| visited[s]) {
+        states += 1;
         match policy.get(s) {
             Some(a) => weights[a] += Action::COUNT as u64,
             None => weights.iter_mut().for_each(|w| *w += 1),
         }
     }
+    if states == 0 {
+        return Prediction {
+            h_action: 0.0,
+            h_state: 0.0,
+        };
+    }
     Prediction {
         h_action: plugin_entropy(&weights),
-        h_state: (states.len() as f64).log2(),
+        h_state: (states as f64).log2(),
     }
 }
 
@@ -470,6 +515,38 @@ mod tests {
         }
         for r in values {
             assert_eq!(RewardBinning::finest_bin(r), ceil_bin(r), "r = {r:e}");
+        }
+    }
+
+    #[test]
+    fn tally_measures_are_the_measures_of_the_counts() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = |n: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x % n
+        };
+        for case in 0..2000 {
+            // Sparse and dense tallies, one move to thousands.
+            let moves = [1, 2, 5, 200, 3000][case % 5];
+            let mut t = RunTally {
+                pairs: [0; SensorState::COUNT * Action::COUNT],
+                bins: [0; entrobot_sim::lanes::TALLY_BINS],
+                total_reward: next(1 << 20) as f64 / 7.0,
+            };
+            let (pairs, bins) = (1 + next(80), 1 + next(11));
+            for _ in 0..moves {
+                t.pairs[next(pairs) as usize] += 1;
+                t.bins[next(bins) as usize] += 1;
+            }
+            let counts = RunCounts::from_tally(&t);
+            let (m, states) = RunCounts::tally_measures(&t);
+            assert_eq!(states, counts.states());
+            let expected = counts.measures();
+            for (a, b) in m.0.iter().zip(&expected.0) {
+                assert_eq!(a.to_bits(), b.to_bits(), "case {case}");
+            }
         }
     }
 

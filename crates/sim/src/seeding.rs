@@ -70,6 +70,13 @@ const fn splitmix64(mut z: u64) -> u64 {
 /// assert_ne!(world, stream_seed(7, StreamKind::Agent, path)); // one stream per purpose
 /// ```
 pub fn stream_seed(master: u64, kind: StreamKind, path: StreamPath) -> u64 {
+    let (h, last) = seed_prefix(master, kind, path);
+    splitmix64(h ^ last)
+}
+
+/// The running hash of [`stream_seed`] before its last index, and that index.
+#[inline]
+fn seed_prefix(master: u64, kind: StreamKind, path: StreamPath) -> (u64, u64) {
     let kind_tag = match kind {
         StreamKind::World => 0x0057_4F52_4C44, // "WORLD"
         StreamKind::Agent => 0x0041_4745_4E54, // "AGENT"
@@ -84,10 +91,52 @@ pub fn stream_seed(master: u64, kind: StreamKind, path: StreamPath) -> u64 {
         } => (3, [trial, checkpoint, run]),
     };
     let mut h = splitmix64(master);
-    for x in [kind_tag, path_tag, indices[0], indices[1], indices[2]] {
+    for x in [kind_tag, path_tag, indices[0], indices[1]] {
         h = splitmix64(h ^ x);
     }
-    h
+    (h, indices[2])
+}
+
+/// The seeds of both streams of every run of one evaluated policy: [`stream_seed`] of the
+/// path with each run index, the hash of everything before the run index computed once (an
+/// evaluation seeds two streams for each of its many runs).
+///
+/// ```
+/// use entrobot_sim::seeding::RunSeeds;
+/// use entrobot_sim::{StreamKind, StreamPath, stream_seed};
+///
+/// let path = |run| StreamPath::Evaluation { trial: 3, policy: 2, run };
+/// let seeds = RunSeeds::new(7, path(0));
+/// assert_eq!(seeds.world(5), stream_seed(7, StreamKind::World, path(5)));
+/// assert_eq!(seeds.agent(5), stream_seed(7, StreamKind::Agent, path(5)));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunSeeds {
+    world: u64,
+    agent: u64,
+}
+
+impl RunSeeds {
+    /// The seeds of the runs of `path` (an evaluation or checkpoint path; its run index is
+    /// ignored) under `master` seed.
+    pub fn new(master: u64, path: StreamPath) -> RunSeeds {
+        RunSeeds {
+            world: seed_prefix(master, StreamKind::World, path).0,
+            agent: seed_prefix(master, StreamKind::Agent, path).0,
+        }
+    }
+
+    /// The world stream's seed of run `run`.
+    #[inline]
+    pub fn world(&self, run: u64) -> u64 {
+        splitmix64(self.world ^ run)
+    }
+
+    /// The agent stream's seed of run `run`.
+    #[inline]
+    pub fn agent(&self, run: u64) -> u64 {
+        splitmix64(self.agent ^ run)
+    }
 }
 
 /// A fresh generator for the stream `kind` of `path` under `master` seed.
@@ -98,6 +147,32 @@ pub fn stream(master: u64, kind: StreamKind, path: StreamPath) -> Stream {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn run_seeds_are_the_stream_seeds_of_each_run() {
+        for master in [0, 1, u64::MAX] {
+            for trial in [0, 5, 1 << 40] {
+                for number in [0, 1, 12] {
+                    let paths = [
+                        |trial, policy, run| StreamPath::Evaluation { trial, policy, run },
+                        |trial, checkpoint, run| StreamPath::Checkpoint {
+                            trial,
+                            checkpoint,
+                            run,
+                        },
+                    ];
+                    for path in paths {
+                        let seeds = RunSeeds::new(master, path(trial, number, 99));
+                        for run in [0, 1, 2, 19, 1000, u64::MAX] {
+                            let p = path(trial, number, run);
+                            assert_eq!(seeds.world(run), stream_seed(master, StreamKind::World, p));
+                            assert_eq!(seeds.agent(run), stream_seed(master, StreamKind::Agent, p));
+                        }
+                    }
+                }
+            }
+        }
+    }
 
     #[test]
     fn streams_are_distinct() {

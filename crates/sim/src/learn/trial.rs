@@ -73,12 +73,14 @@ pub fn drive_learning_trial<E: Environment, L: Learner>(
     mut on_step: impl FnMut(LearningStep<E::Info>),
 ) -> (PolicyHistory, Vec<bool>) {
     let mut visited = vec![false; env.n_states()];
-    let mut records = vec![PolicyRecord {
+    // Room for a typical history (the paper's has 11 policies) without regrowing.
+    let mut records = Vec::with_capacity(16);
+    records.push(PolicyRecord {
         number: 1,
         first_move: 0,
         moves: 0,
         policy: learner.policy().clone(),
-    }];
+    });
     let mut state = env.reset(world_seed);
     // A learner may update several states at once and end where it began: only a policy
     // that really differs from the one in effect starts a new entry.
