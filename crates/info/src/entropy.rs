@@ -184,15 +184,19 @@ fn xlog2x(c: u64, table: &[f64]) -> f64 {
 /// Plug-in entropy in bits of counts summing to `total`: `log2 n − (1/n) Σ c log2 c`.
 /// Exactly `0.0` when at most one count is non-zero.
 pub(crate) fn plugin_from_iter<I: Iterator<Item = u64>>(counts: I, total: u64) -> f64 {
+    plugin_sum::<true>(counts, total)
+}
+
+/// [`plugin_from_iter`], skipping empty bins by a branch if `SKIP` (else adding their `0.0`).
+fn plugin_sum<const SKIP: bool>(counts: impl Iterator<Item = u64>, total: u64) -> f64 {
     if total == 0 {
         return 0.0;
     }
     let t = xlogx_table();
-    let mut s = 0.0;
-    let mut bins = 0usize;
+    let (mut s, mut bins) = (0.0, 0usize);
     for c in counts {
-        if c > 0 {
-            bins += 1;
+        if !SKIP || c > 0 {
+            bins += (c > 0) as usize;
             s += xlog2x(c, t);
         }
     }
@@ -215,6 +219,13 @@ pub(crate) fn plugin_from_iter<I: Iterator<Item = u64>>(counts: I, total: u64) -
 pub fn plugin_entropy(counts: &[u64]) -> f64 {
     let n: u64 = counts.iter().sum();
     plugin_from_iter(counts.iter().copied(), n)
+}
+
+/// [`plugin_entropy`] bit for bit, with no branch on empty bins (each adds `0.0` to a sum
+/// `≥ +0.0`): for short histograms with unpredictable empty bins, not long sparse tables.
+#[inline]
+pub fn plugin_entropy_short(counts: &[u64]) -> f64 {
+    plugin_sum::<false>(counts.iter().copied(), counts.iter().sum())
 }
 
 /// Plug-in entropy in an arbitrary logarithm base `base` (e.g. `std::f64::consts::E` for nats):
@@ -640,6 +651,30 @@ pub fn bootstrap_ci(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_short_plugin_entropy_is_the_plugin_entropy_bit_for_bit() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = |n: u64| {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x % n
+        };
+        for case in 0..20_000 {
+            let len = next(20) as usize;
+            // Small counts, counts beyond the table, and many empty bins.
+            let scale = [3, 50, 5000, 1 << 40][case % 4];
+            let counts: Vec<u64> = (0..len)
+                .map(|_| if next(3) == 0 { 0 } else { next(scale) })
+                .collect();
+            assert_eq!(
+                plugin_entropy_short(&counts).to_bits(),
+                plugin_entropy(&counts).to_bits(),
+                "{counts:?}"
+            );
+        }
+    }
 
     #[test]
     fn uniform_and_degenerate() {

@@ -2,6 +2,7 @@
 //! total reward, and the uniform-state predictions. The reward binning rules live here and
 //! nowhere else.
 
+use entrobot_info::entropy::plugin_entropy_short;
 use entrobot_info::plugin_entropy;
 use entrobot_sim::lanes::RunTally;
 use entrobot_sim::{Action, Policy, SensorState};
@@ -322,11 +323,11 @@ impl RunCounts {
         let r1 = [r2[0], r2[1] + r2[2], positive - r2[1] - r2[2]];
         let mut m = RunMeasures::default();
         m.0[Measure::TotalReward.index()] = t.total_reward;
-        m.0[Measure::HState.index()] = plugin_entropy(&states);
-        m.0[Measure::HAction.index()] = plugin_entropy(&actions);
-        m.0[Measure::HR0.index()] = plugin_entropy(&r0);
-        m.0[Measure::HR1.index()] = plugin_entropy(&r1);
-        m.0[Measure::HR2.index()] = plugin_entropy(&r2);
+        m.0[Measure::HState.index()] = plugin_entropy_short(&states);
+        m.0[Measure::HAction.index()] = plugin_entropy_short(&actions);
+        m.0[Measure::HR0.index()] = plugin_entropy_short(&r0);
+        m.0[Measure::HR1.index()] = plugin_entropy_short(&r1);
+        m.0[Measure::HR2.index()] = plugin_entropy_short(&r2);
         (m, states)
     }
 
