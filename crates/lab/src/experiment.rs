@@ -556,10 +556,13 @@ pub fn reproduce_checked<E>(
     ))
 }
 
+/// The most runs a study's trial evaluates on its own thread.
+const HERE_MAX_RUNS: u64 = 4096;
+
 /// A study's trial: [`reproduce_with`] without trajectories, without the evidence texts of
 /// the findings and without the learning trial's moves (`learning.steps` is empty, as from
-/// [`learning_history`]), its runs evaluated on the calling thread (a study runs its trials
-/// in parallel). Every other result is the same, bit for bit.
+/// [`learning_history`]), its runs evaluated on the calling thread up to [`HERE_MAX_RUNS`]
+/// (a study runs its trials in parallel). Every other result is the same, bit for bit.
 fn study_trial(config: &ExperimentConfig, trial: u64) -> Reproduction {
     let t0 = Instant::now();
     let learning = learning_history(config, trial);
@@ -569,7 +572,12 @@ fn study_trial(config: &ExperimentConfig, trial: u64) -> Reproduction {
         .iter()
         .map(|r| (r.number as u64, &r.policy))
         .collect();
-    let evaluations = evaluate_here(config, trial, &inputs);
+    // A large evaluation still spreads over the threads (a study of few trials).
+    let evaluations = if inputs.len() as u64 * config.evaluation.runs <= HERE_MAX_RUNS {
+        evaluate_here(config, trial, &inputs)
+    } else {
+        evaluate_and_record(config, trial, &inputs, false, false).0
+    };
     let paths = std::iter::repeat_with(Vec::new);
     let policies = evaluated(records, evaluations, paths, &learning.visited);
     assemble(config, trial, learning, policies, false, [t0, t1])
@@ -698,6 +706,11 @@ mod tests {
                 configs.push(config);
             }
         }
+        // And one evaluation too large for one thread.
+        let mut large = ExperimentConfig::default();
+        large.evaluation.runs = HERE_MAX_RUNS + 1;
+        large.evaluation.moves = 3;
+        configs.push(large);
         for config in &configs {
             for trial in [0, 5] {
                 let whole =
