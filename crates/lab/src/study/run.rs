@@ -211,7 +211,8 @@ pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyEr
             break;
         }
         let stop_at = (p.next + block).min(end);
-        let done: Vec<Option<TrialRecord>> = (p.next..stop_at)
+        // Each record is encoded by the thread that ran it: the main thread only writes.
+        let done: Vec<Option<String>> = (p.next..stop_at)
             .into_par_iter()
             .map(|u| {
                 if opts.stop.load(Ordering::SeqCst) {
@@ -222,14 +223,13 @@ pub fn run_units(p: &mut Prepared, opts: &RunOptions) -> Result<Outcome, StudyEr
                 let config = &job.points[point].config;
                 let r = TrialRecord::run(config, u, point, trial, ladder);
                 (opts.progress)(trial_moves(config, &r));
-                Some(r)
+                Some(encode_line(&r))
             })
             .collect();
         let mut w = BufWriter::new(&mut p.file);
         let mut written = 0;
         for r in done.iter().map_while(Option::as_ref) {
-            w.write_all(encode_line(r).as_bytes())
-                .map_err(|e| io_err(&path, e))?;
+            w.write_all(r.as_bytes()).map_err(|e| io_err(&path, e))?;
             written += 1;
         }
         w.flush().map_err(|e| io_err(&path, e))?;
