@@ -241,7 +241,8 @@ pub fn evaluate_policies(
     evaluate_policies_with(config, trial, policies, false)
 }
 
-/// [`evaluate_policies`], also computing every run's [`SequenceMeasures`] if `sequences`.
+/// [`evaluate_policies`], also computing every run's
+/// [`SequenceMeasures`](crate::measures::SequenceMeasures) if `sequences`.
 pub fn evaluate_policies_with(
     config: &ExperimentConfig,
     trial: u64,
