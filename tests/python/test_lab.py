@@ -1,3 +1,5 @@
+import pytest
+
 import entrobot
 
 
@@ -20,3 +22,14 @@ def test_evaluate_and_reproduce():
     assert len(rep["runs"]) == 3 * len(rep["policies"])
     assert len(rep["learning"]) == 502
     assert {f["id"] for f in rep["findings"]} >= {"C1"}
+
+
+def test_requests_too_large_for_memory_are_refused_before_anything_is_allocated():
+    # 10^11 learning moves, kept by learn and reproduce, are tens of terabytes; 2^52 runs'
+    # measures too: a ValueError with the estimate, not an abort of the interpreter.
+    with pytest.raises(ValueError, match=r"entrobot\.lab\.learn: learning\.moves = 100000000000 would take about"):
+        entrobot.learn(learning_moves=10**11)
+    with pytest.raises(ValueError, match=r"entrobot\.lab\.reproduce: .* would take about"):
+        entrobot.reproduce(learning_moves=10**11)
+    with pytest.raises(ValueError, match=r"entrobot\.lab\.evaluate: .* would take about"):
+        entrobot.evaluate("none=F", evaluation_runs=2**52, evaluation_moves=1)

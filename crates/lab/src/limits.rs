@@ -171,6 +171,58 @@ pub fn reproduce(config: &ExperimentConfig, policies: u64, known: bool) -> Estim
     }
 }
 
+/// Bytes of the JSON text of one learning move, of one run's measures, in the documents the
+/// Python functions return (held beside the values they are made from).
+const JSON_PER_LEARNING_MOVE: u128 = 200;
+const JSON_PER_RUN: u128 = 400;
+
+/// A function of the Python package's `entrobot.lab`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PythonCall {
+    /// `learn`: keeps every move of its trial.
+    Learn,
+    /// `evaluate`: keeps every run's measures.
+    Evaluate,
+    /// `reproduce`: keeps the whole reproduction.
+    Reproduce,
+}
+
+/// What a function of the Python package's `entrobot.lab` holds: it keeps what the command
+/// of its name streams or writes, and returns it as one JSON text. Only memory is checked
+/// for these (a Python caller may ask for as many moves as it likes).
+pub fn python(config: &ExperimentConfig, call: PythonCall) -> Estimate {
+    let (l, e) = (&config.learning, &config.evaluation);
+    match call {
+        PythonCall::Learn => Estimate {
+            command: "entrobot.lab.learn",
+            request: format!("learning.moves = {}", l.moves),
+            moves: u(l.moves),
+            memory: BASE_MEMORY
+                + learner_memory(config)
+                + u(l.moves) * (size::<LearningStep<Pose>>() + JSON_PER_LEARNING_MOVE),
+            output: 0,
+        },
+        PythonCall::Evaluate => {
+            let streamed = evaluate(config);
+            Estimate {
+                command: "entrobot.lab.evaluate",
+                memory: streamed.memory + u(e.runs) * (size::<RunMeasures>() + JSON_PER_RUN),
+                ..streamed
+            }
+        }
+        PythonCall::Reproduce => {
+            let kept = reproduce(config, policies_at_least(config), false);
+            Estimate {
+                command: "entrobot.lab.reproduce",
+                // The document's text is about as large as the files it stands for.
+                memory: kept.memory + kept.output,
+                output: 0,
+                ..kept
+            }
+        }
+    }
+}
+
 /// `entrobot study` or `sweep`: `trials` trials of each configuration of `points`, `threads`
 /// trials at a time (each holding its learning moves and its runs' counts and measures).
 pub fn study<'a>(
@@ -385,6 +437,52 @@ mod tests {
             memory: Some((1 << 40, "test")),
             disk: Some(1 << 40),
         }
+    }
+
+    #[test]
+    fn the_python_functions_are_sized_by_what_they_keep() {
+        let mut c = config();
+        for call in [
+            PythonCall::Learn,
+            PythonCall::Evaluate,
+            PythonCall::Reproduce,
+        ] {
+            assert!(check(&python(&c, call), &roomy(), None).is_ok(), "{call:?}");
+        }
+        // Python's learn keeps every move (the CLI's streams them): 10^11 moves are tens of
+        // terabytes, refused with the estimate even where the move bound does not apply.
+        c.learning.moves = 100_000_000_000;
+        let e = python(&c, PythonCall::Learn);
+        assert!(e.memory > 100_000_000_000 * 200, "{e:?}");
+        assert!(e.memory > learn(&c).memory);
+        let m = check(
+            &e,
+            &Limits {
+                force: true,
+                ..roomy()
+            },
+            None,
+        )
+        .unwrap_err()
+        .0;
+        assert!(
+            m.starts_with("entrobot.lab.learn: learning.moves = 100000000000 would take about"),
+            "{m}"
+        );
+        // evaluate keeps each run's measures: its memory grows with the runs.
+        let mut c = config();
+        c.evaluation.runs = 1_000;
+        let small = python(&c, PythonCall::Evaluate).memory;
+        c.evaluation.runs = 1_000_000;
+        let large = python(&c, PythonCall::Evaluate).memory;
+        assert!(large - small >= 999_000 * 400, "{small} {large}");
+        // reproduce holds the reproduction and its document.
+        let c = config();
+        let kept = reproduce(&c, policies_at_least(&c), false);
+        assert_eq!(
+            python(&c, PythonCall::Reproduce).memory,
+            kept.memory + kept.output
+        );
     }
 
     #[test]
