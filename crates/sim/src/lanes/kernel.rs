@@ -168,6 +168,14 @@ fn exit_distance(k: &Consts, c: f64, s: f64, px: f64, py: f64) -> f64 {
     tx.min(ty)
 }
 
+/// The front-left and front-right sensors of a pose (`RobotWorld::forward_distance`'s
+/// corners).
+#[inline(always)]
+fn front_sensors(k: &Consts, x: f64, y: f64, c: f64, s: f64) -> ((f64, f64), (f64, f64)) {
+    let (p, q) = (k.offset * (c - s), k.offset * (c + s));
+    ((x + p, y + q), (x + q, y - p))
+}
+
 /// The numerators of `RobotWorld::first_exit_sse2` of one lane (the distances to the
 /// reachable rectangle's sides ahead, along x and y): the same subtractions and selects.
 #[inline(always)]
@@ -283,9 +291,8 @@ pub(super) fn apply(
     let mut undecided = [0u64; LANES];
     for i in 0..LANES {
         let forward = (l.action[i] == 0) & (l.state[i] & 3 == 0);
-        let (x, y, c, s) = (l.x[i], l.y[i], l.cos[i], l.sin[i]);
-        let (p, q) = (k.offset * (c - s), k.offset * (c + s));
-        let (fl, fr) = ((x + p, y + q), (x + q, y - p));
+        let (c, s) = (l.cos[i], l.sin[i]);
+        let (fl, fr) = front_sensors(k, l.x[i], l.y[i], c, s);
         if both {
             edge[i] = exit_distance(k, c, s, fl.0, fl.1).max(exit_distance(k, c, s, fr.0, fr.1));
         } else {
@@ -297,9 +304,9 @@ pub(super) fn apply(
     }
     if !both && undecided.iter().fold(0, |a, &b| a | b) != 0 {
         for i in (0..LANES).filter(|&i| undecided[i] != 0) {
-            let (x, y, c, s) = (l.x[i], l.y[i], l.cos[i], l.sin[i]);
-            let (p, q) = (k.offset * (c - s), k.offset * (c + s));
-            let (num_x, num_y) = exit_numerators(k, c, s, (x + p, y + q), (x + q, y - p));
+            let (c, s) = (l.cos[i], l.sin[i]);
+            let (fl, fr) = front_sensors(k, l.x[i], l.y[i], c, s);
+            let (num_x, num_y) = exit_numerators(k, c, s, fl, fr);
             edge[i] = first_exit(c, s, num_x, num_y);
         }
     }
