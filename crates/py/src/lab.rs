@@ -17,11 +17,8 @@ use crate::errors::value_error;
 /// (the smaller of `ulimit -v` and the available memory), with the estimate, before anything
 /// is allocated: a `ValueError` rather than an abort of the interpreter.
 fn check_memory(config: &entrobot_lab::ExperimentConfig, call: PythonCall) -> PyResult<()> {
-    let limits = Limits {
-        force: true,
-        memory: limits::memory_limit(),
-        disk: None,
-    };
+    // Forced: the move bound is the command line's; no output, so no disk.
+    let limits = Limits::here(true, None);
     limits::check(&limits::python(config, call), &limits, None).map_err(value_error)
 }
 

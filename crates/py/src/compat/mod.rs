@@ -79,15 +79,28 @@ fn locals<'py>(
     l: &Layout<'_>,
     f: impl Fn(&[f64], f64) -> f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    local_array(py, arrays, l, false, f)?.ok_or_else(unguarded)
+}
+
+/// The local values of every window written into a numpy array in place (numpy's
+/// allocator: the pages come cheaper than a vector's); `None` when a guess of the base
+/// fails (see [`values`]).
+fn local_array<'py>(
+    py: Python<'py>,
+    arrays: &[Bound<'py, PyAny>],
+    l: &Layout<'_>,
+    guess: bool,
+    f: impl Fn(&[f64], f64) -> f64,
+) -> PyResult<Option<Bound<'py, PyArray1<f64>>>> {
     let out = PyArray1::zeros(py, windows(l), false);
     let done = values(
         arrays,
         l,
         Sink::Each(out.readwrite().as_slice_mut()?),
-        false,
+        guess,
         f,
     )?;
-    done.then_some(out).ok_or_else(unguarded)
+    Ok(done.then_some(out))
 }
 
 /// The number of windows of `l`.
@@ -106,17 +119,7 @@ fn local_or_mean<'py>(
     f: impl Fn(&[f64], f64) -> f64,
 ) -> PyResult<Option<Bound<'py, PyAny>>> {
     if local {
-        // A numpy array written in place (numpy's allocator: the pages come cheaper than a
-        // vector's).
-        let out = PyArray1::zeros(py, windows(l), false);
-        let done = values(
-            arrays,
-            l,
-            Sink::Each(out.readwrite().as_slice_mut()?),
-            guess,
-            f,
-        )?;
-        return Ok(done.then(|| out.into_any()));
+        return Ok(local_array(py, arrays, l, guess, f)?.map(Bound::into_any));
     }
     let mut mean = 0.0;
     let done = values(arrays, l, Sink::Mean(&mut mean), guess, f)?;
