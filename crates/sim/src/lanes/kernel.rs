@@ -270,11 +270,64 @@ pub(super) fn sin_cos(
     }
 }
 
+/// The cosine and sine of a turn by `base + e` (L, R or else A) from `sin e` and `cos e`, as
+/// `TURNS`' `cos_from · (sin e, cos e)` and `sin_from · (sin e, cos e)` of the scalar kernel.
+///
+/// Each row of the table holds one `±1` and one `0`, so a product is a sign change and the
+/// other is a zero, and the sum is the signed term plus that zero: `−sin e + 0·cos e` is
+/// `0 − sin e` (a zero `sin e` gives `+0` either way), `sin e + 0·cos e` is `sin e + 0`, and
+/// a term of `cos e` is unchanged by the zero. That takes `0·cos e = +0`, true where the short
+/// series is used (`series`: `|e| ≤ 0.1`, so `cos e > 0.99`); with libm's values (any angle)
+/// the products and sums are made as the scalar kernel makes them.
+#[inline(always)]
+fn turn_cos_sin(series: bool, l_turn: bool, r_turn: bool, sin_e: f64, cos_e: f64) -> (f64, f64) {
+    if series {
+        let (minus_sin, plus_sin, minus_cos) = (0.0 - sin_e, sin_e + 0.0, -cos_e);
+        let ct = if l_turn {
+            minus_sin
+        } else if r_turn {
+            plus_sin
+        } else {
+            minus_cos
+        };
+        let st = if l_turn {
+            cos_e
+        } else if r_turn {
+            minus_cos
+        } else {
+            minus_sin
+        };
+        (ct, st)
+    } else {
+        let cos_from0 = if l_turn {
+            -1.0
+        } else if r_turn {
+            1.0
+        } else {
+            0.0
+        };
+        let cos_from1 = if l_turn | r_turn { 0.0 } else { -1.0 };
+        let sin_from0 = if l_turn | r_turn { 0.0 } else { -1.0 };
+        let sin_from1 = if l_turn {
+            1.0
+        } else if r_turn {
+            -1.0
+        } else {
+            0.0
+        };
+        (
+            cos_from0 * sin_e + cos_from1 * cos_e,
+            sin_from0 * sin_e + sin_from1 * cos_e,
+        )
+    }
+}
+
 /// The second half of every lane's move: the new pose, sensor state and reward
 /// (`RobotWorld::step_action`, branches as selects). `both` is `ForwardStop::Both`.
 #[inline(always)]
 pub(super) fn apply(
     k: &Consts,
+    series: bool,
     both: bool,
     l: &mut Lanes,
     u: &[f64; LANES],
@@ -317,28 +370,14 @@ pub(super) fn apply(
         let turn = a.wrapping_sub(1) < 3;
         let (x, y, c, s, h) = (l.x[i], l.y[i], l.cos[i], l.sin[i], l.heading[i]);
 
-        // Forward: `forward_distance`, then the overshoot.
-        let d = k.max_forward.min(edge[i]) + k.forward_noise * u[i];
+        // Forward: `forward_distance`, then the overshoot. `max_forward` is positive and the
+        // edge distance never NaN, so `f64::min` of the two is the plain select (one
+        // instruction where `f64::min` takes three for its NaN rule).
+        let d = min_sse(k.max_forward, edge[i]) + k.forward_noise * u[i];
         let (fx, fy) = (x + d * c, y + d * s);
 
         // Turns L, R, A: the table `TURNS` of the scalar kernel, selected by action.
         let (l_turn, r_turn) = (a == 1, a == 2);
-        let cos_from0 = if l_turn {
-            -1.0
-        } else if r_turn {
-            1.0
-        } else {
-            0.0
-        };
-        let cos_from1 = if l_turn | r_turn { 0.0 } else { -1.0 };
-        let sin_from0 = if l_turn | r_turn { 0.0 } else { -1.0 };
-        let sin_from1 = if l_turn {
-            1.0
-        } else if r_turn {
-            -1.0
-        } else {
-            0.0
-        };
         let base = if l_turn {
             FRAC_PI_2
         } else if r_turn {
@@ -351,8 +390,7 @@ pub(super) fn apply(
         } else {
             ABOUT_FACE_REWARD
         };
-        let ct = cos_from0 * sin_e[i] + cos_from1 * cos_e[i];
-        let st = sin_from0 * sin_e[i] + sin_from1 * cos_e[i];
+        let (ct, st) = turn_cos_sin(series, l_turn, r_turn, sin_e[i], cos_e[i]);
         let tc = c * ct - s * st;
         let ts = s * ct + c * st;
         let th = h + base + e[i];
@@ -434,6 +472,22 @@ mod tests {
             if !undecided {
                 prop_assert_eq!(got.to_bits(), want.to_bits(), "c {} s {} nx {} ny {}", c, s, num_x, num_y);
             }
+        }
+
+        /// Where the short series is used (`cos e > 0`), the turn's cosine and sine without
+        /// the table's products are the products and sums, bit for bit: zeros of both signs,
+        /// tiny and ordinary values of `sin e`, each of L, R and A.
+        #[test]
+        fn turn_without_products_is_the_table(
+            sin_e in prop_oneof![edgy(), -0.1..0.1f64],
+            cos_e in prop_oneof![Just(1.0), Just(1.0 - f64::EPSILON / 2.0), 0.99..1.0f64],
+            turn in 0..3usize,
+        ) {
+            let (l_turn, r_turn) = (turn == 0, turn == 1);
+            let (ct, st) = turn_cos_sin(true, l_turn, r_turn, sin_e, cos_e);
+            let (want_ct, want_st) = turn_cos_sin(false, l_turn, r_turn, sin_e, cos_e);
+            prop_assert_eq!(ct.to_bits(), want_ct.to_bits(), "sin e {} cos e {} turn {}", sin_e, cos_e, turn);
+            prop_assert_eq!(st.to_bits(), want_st.to_bits(), "sin e {} cos e {} turn {}", sin_e, cos_e, turn);
         }
 
         /// One comparison per sensor is the four comparisons.

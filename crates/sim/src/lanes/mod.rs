@@ -516,7 +516,7 @@ fn run_batch<R: Record>(
         kernel::choose(l);
         kernel::draw(k, l, &mut u, &mut e);
         kernel::sin_cos(series, &e, &mut sin_e, &mut cos_e);
-        kernel::apply(k, both, l, &u, &e, &sin_e, &cos_e);
+        kernel::apply(k, series, both, l, &u, &e, &sin_e, &cos_e);
         record.step(
             t,
             &Step {
