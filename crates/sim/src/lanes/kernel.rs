@@ -222,8 +222,11 @@ fn first_exit(c: f64, s: f64, num_x: f64, num_y: f64) -> f64 {
 #[inline(always)]
 fn first_exit_one_division(c: f64, s: f64, num_x: f64, num_y: f64) -> (f64, bool) {
     let (xs, yc) = (num_x * s, num_y * c);
-    let same_signs = (c < 0.0) == (s < 0.0);
-    let x_smaller = if same_signs { xs < yc } else { yc < xs };
+    // `xs < yc` where `c s > 0`, `yc < xs` where `c s < 0`: the sign of `xs − yc` (exact for
+    // a difference of two floats, and only read where they differ) flipped by the signs of
+    // `c` and `s` (only read where neither is zero): one subtraction and a three-way XOR of
+    // sign bits instead of four comparisons and their masks.
+    let x_smaller = ((xs - yc).to_bits() ^ c.to_bits() ^ s.to_bits()) >> 63 == 1;
     let x_first = if s == 0.0 {
         true
     } else if c == 0.0 {
