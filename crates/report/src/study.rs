@@ -141,15 +141,55 @@ pub struct StudyFigure {
     pub png: Vec<u8>,
 }
 
+/// A figure whose PNG is not drawn yet.
+struct Draft {
+    file: &'static str,
+    caption: String,
+    svg: String,
+}
+
+impl Draft {
+    fn new(file: &'static str, caption: String, svg: String) -> Draft {
+        Draft { file, caption, svg }
+    }
+}
+
+/// The figures of `drafts`, their PNGs drawn in parallel; a failure is that of the first
+/// draft in `error_order` (indices into `drafts`) that fails.
+fn draw_all(drafts: Vec<Draft>, error_order: &[usize]) -> Res<Vec<StudyFigure>> {
+    use rayon::prelude::*;
+    let n = drafts.len();
+    let mut pngs: Vec<Result<Vec<u8>, PngError>> =
+        drafts.par_iter().map(|d| svg_to_png(&d.svg)).collect();
+    let failed = error_order
+        .iter()
+        .copied()
+        .chain(0..n)
+        .find(|&i| i < n && pngs[i].is_err());
+    if let Some(i) = failed
+        && let Err(source) = std::mem::replace(&mut pngs[i], Ok(Vec::new()))
+    {
+        return Err(StudyReportError::Draw {
+            file: drafts[i].file,
+            source,
+        });
+    }
+    Ok(drafts
+        .into_iter()
+        .zip(pngs)
+        .map(|(d, png)| StudyFigure {
+            file: d.file,
+            caption: d.caption,
+            svg: d.svg,
+            png: png.unwrap_or_default(),
+        })
+        .collect())
+}
+
 impl StudyFigure {
     fn new(file: &'static str, caption: String, svg: String) -> Res<StudyFigure> {
-        let png = svg_to_png(&svg).map_err(|source| StudyReportError::Draw { file, source })?;
-        Ok(StudyFigure {
-            file,
-            caption,
-            svg,
-            png,
-        })
+        let mut all = draw_all(vec![Draft::new(file, caption, svg)], &[])?;
+        Ok(all.remove(0))
     }
 
     /// The SVG and the PNG, as paths under the directory with their bytes.
@@ -181,7 +221,7 @@ fn time_series(rows: &[StatRow], measure: &str, name: &str) -> Curve {
 /// The power figure of a study: how often each finding holds against the runs per policy it
 /// is decided on (`power.csv`, log x), with its 95% Wilson band. `None` for a study written
 /// before `power.csv` existed.
-fn power_figure(dir: &Path) -> Res<Option<StudyFigure>> {
+fn power_figure(dir: &Path) -> Res<Option<Draft>> {
     let path = dir.join(files::POWER);
     if !path.is_file() {
         return Ok(None);
@@ -232,13 +272,13 @@ fn power_figure(dir: &Path) -> Res<Option<StudyFigure>> {
     }
     .svg();
     let trials = rows.first().map_or(0, |r| r.trials);
-    Ok(Some(StudyFigure::new(
+    Ok(Some(Draft::new(
         "power.svg",
         format!(
             "The power ladder: each finding decided on the first r frozen runs of every policy of every trial (r on a log scale), the fraction of trials where it holds with its 95% Wilson band; C6 over the trials it applies to ({trials} trials in all for the others)."
         ),
         svg,
-    )?))
+    )))
 }
 
 /// The study figures of the study directory `dir`: entropy and total reward against
@@ -260,7 +300,7 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
     };
     let power = power_figure(dir)?;
     let mut figures = vec![
-        StudyFigure::new(
+        Draft::new(
             "study_entropy.svg",
             format!(
                 "Entropy of the policy in effect at move t of learning (every 10 moves), mean over {trials} trials with its 95% confidence band; each trial's policy is evaluated by frozen runs."
@@ -278,8 +318,8 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
                 &entropy,
                 true,
             ),
-        )?,
-        StudyFigure::new(
+        ),
+        Draft::new(
             "study_reward.svg",
             format!(
                 "Total reward over a frozen run of the policy in effect at move t, mean over {trials} trials with its 95% confidence band."
@@ -291,10 +331,11 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
                 &reward,
                 true,
             ),
-        )?,
+        ),
     ];
     figures.extend(power);
-    Ok(figures)
+    // The power figure's PNG was drawn first when they were drawn one by one.
+    draw_all(figures, &[2, 0, 1])
 }
 
 fn findings_table(dir: &Path) -> Res<String> {
