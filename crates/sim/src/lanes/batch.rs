@@ -295,7 +295,7 @@ fn step_blocks(k: &Consts, series: bool, both: bool, blocks: &mut [Lanes]) {
             ([0.0; LANES], [0.0; LANES], [0.0; LANES], [0.0; LANES]);
         kernel::draw(k, l, &mut u, &mut e);
         kernel::sin_cos(series, &e, &mut sin_e, &mut cos_e);
-        kernel::apply(k, series, both, l, &u, &e, &sin_e, &cos_e);
+        kernel::apply(k, series, both, true, l, &u, &e, &sin_e, &cos_e);
     }
 }
 

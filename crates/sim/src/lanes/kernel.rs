@@ -326,12 +326,17 @@ fn turn_cos_sin(series: bool, l_turn: bool, r_turn: bool, sin_e: f64, cos_e: f64
 }
 
 /// The second half of every lane's move: the new pose, sensor state and reward
-/// (`RobotWorld::step_action`, branches as selects). `both` is `ForwardStop::Both`.
+/// (`RobotWorld::step_action`, branches as selects). `both` is `ForwardStop::Both`. Without
+/// `headings` the lanes' headings are left as they are: no move reads a heading (the
+/// dynamics turn the cosine and sine), so a caller that reports no pose (the tallies) skips
+/// them, and every other value stays bit for bit the same.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 pub(super) fn apply(
     k: &Consts,
     series: bool,
     both: bool,
+    headings: bool,
     l: &mut Lanes,
     u: &[f64; LANES],
     e: &[f64; LANES],
@@ -396,20 +401,21 @@ pub(super) fn apply(
         let (ct, st) = turn_cos_sin(series, l_turn, r_turn, sin_e[i], cos_e[i]);
         let tc = c * ct - s * st;
         let ts = s * ct + c * st;
-        let th = h + base + e[i];
-        // `TAU * (flag as f64)` of the scalar kernel is `TAU` or `+0.0`: selected, not
-        // multiplied.
-        let above = if th >= TAU { TAU } else { 0.0 };
-        let below = if th < 0.0 { TAU } else { 0.0 };
-        let th = th - above + below;
-
         let (nx, ny) = (if forward { fx } else { x }, if forward { fy } else { y });
         let (nc, ns) = (if turn { tc } else { c }, if turn { ts } else { s });
         l.x[i] = nx;
         l.y[i] = ny;
         l.cos[i] = nc;
         l.sin[i] = ns;
-        l.heading[i] = if turn { th } else { h };
+        if headings {
+            let th = h + base + e[i];
+            // `TAU * (flag as f64)` of the scalar kernel is `TAU` or `+0.0`: selected, not
+            // multiplied.
+            let above = if th >= TAU { TAU } else { 0.0 };
+            let below = if th < 0.0 { TAU } else { 0.0 };
+            let th = th - above + below;
+            l.heading[i] = if turn { th } else { h };
+        }
         // A move that changes nothing reads the same state again.
         let next = sensors(k, nx, ny, nc, ns);
         l.state[i] = next;

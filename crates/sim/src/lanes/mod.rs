@@ -326,7 +326,8 @@ impl LaneTallier {
 /// What the lane loop does after each move.
 trait Record {
     /// Whether [`Record::step`] reads the poses before the move (else only their states are
-    /// kept for it, and the poses of [`Step::before`] are zero).
+    /// kept for it, the poses of [`Step::before`] are zero, and the lanes' headings are not
+    /// turned: nothing else reads them).
     const POSES: bool = true;
 
     fn step(&mut self, t: u64, step: &Step<'_>);
@@ -516,7 +517,7 @@ fn run_batch<R: Record>(
         kernel::choose(l);
         kernel::draw(k, l, &mut u, &mut e);
         kernel::sin_cos(series, &e, &mut sin_e, &mut cos_e);
-        kernel::apply(k, series, both, l, &u, &e, &sin_e, &cos_e);
+        kernel::apply(k, series, both, R::POSES, l, &u, &e, &sin_e, &cos_e);
         record.step(
             t,
             &Step {
