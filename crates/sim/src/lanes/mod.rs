@@ -415,25 +415,34 @@ impl Setup {
     /// Resets `lanes` to the start with the policies and streams of `batch` (at most
     /// [`LANES`] runs).
     fn load(&self, lanes: &mut Lanes, batch: &[LaneRun<'_>]) {
-        lanes.clone_from(&self.fresh);
+        // Only what a batch does not overwrite below comes from the fresh lanes (the
+        // tables and streams of every lane are set here).
+        let fresh = &*self.fresh;
+        lanes.x = fresh.x;
+        lanes.y = fresh.y;
+        lanes.heading = fresh.heading;
+        lanes.cos = fresh.cos;
+        lanes.sin = fresh.sin;
+        lanes.state = fresh.state;
+        lanes.action = fresh.action;
+        lanes.reward = fresh.reward;
+        // Runs of one policy come in a row: its table is packed once for all of them.
+        let mut packed: Option<(&Policy, u64)> = None;
         for i in 0..LANES {
             // Padding lanes repeat the batch's first run; their moves are not reported.
             let run = batch.get(i).unwrap_or(&batch[0]);
-            assert_eq!(
-                run.policy.n_states(),
-                SensorState::COUNT,
-                "a robot policy has 16 states"
-            );
-            lanes.table[i] = (0..SensorState::COUNT).fold(0, |packed, s| {
-                let entry = run.policy.get(s).map_or(RAND, |a| a as u64);
-                assert!(entry <= RAND, "a robot policy's actions are 0..5");
-                packed | entry << (4 * s)
-            });
-            for (w, word) in words(run.world_seed).into_iter().enumerate() {
-                lanes.world[w][i] = word;
-            }
-            for (w, word) in words(run.agent_seed).into_iter().enumerate() {
-                lanes.agent[w][i] = word;
+            lanes.table[i] = match packed {
+                Some((p, table)) if std::ptr::eq(p, run.policy) => table,
+                _ => {
+                    let table = pack(run.policy);
+                    packed = Some((run.policy, table));
+                    table
+                }
+            };
+            let (w, a) = (words(run.world_seed), words(run.agent_seed));
+            for k in 0..4 {
+                lanes.world[k][i] = w[k];
+                lanes.agent[k][i] = a[k];
             }
         }
     }
@@ -452,9 +461,43 @@ impl Setup {
     }
 }
 
-/// The four state words of the stream seeded by `seed`, as `rand_xoshiro` seeds it.
+/// `policy` as a lane's packed table ([`Lanes::table`]).
+///
+/// # Panics
+///
+/// If the policy is not over the robot's 16 states and 5 actions.
+fn pack(policy: &Policy) -> u64 {
+    assert_eq!(
+        policy.n_states(),
+        SensorState::COUNT,
+        "a robot policy has 16 states"
+    );
+    (0..SensorState::COUNT).fold(0, |packed, s| {
+        let entry = policy.get(s).map_or(RAND, |a| a as u64);
+        assert!(entry <= RAND, "a robot policy's actions are 0..5");
+        packed | entry << (4 * s)
+    })
+}
+
+/// The four state words of the stream seeded by `seed`, as `rand_xoshiro` seeds it
+/// (`Stream::seed_from_u64`: four SplitMix64 outputs from `seed`, read as little-endian
+/// words; a test compares them with the stream's own state).
+#[inline]
 fn words(seed: u64) -> [u64; 4] {
-    words_of(&Stream::seed_from_u64(seed))
+    let mut x = seed;
+    let w = std::array::from_fn(|_| {
+        x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = x;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    });
+    if w == [0; 4] {
+        // An all-zero seed is replaced by `rand_xoshiro` (never four zero outputs of
+        // SplitMix64 in a row, but the generator's own rule decides).
+        return words_of(&Stream::seed_from_u64(seed));
+    }
+    w
 }
 
 /// The four state words of `stream` where it stands.
@@ -588,4 +631,28 @@ fn avx512<const SERIES: bool, const BOTH: bool, R: Record>(
     record: &mut R,
 ) {
     run_batch(k, SERIES, BOTH, l, moves, record)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn words_are_the_seeded_streams_state() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        let mut seeds = vec![0, 1, u64::MAX, 0x9e37_79b9_7f4a_7c15_u64.wrapping_neg()];
+        for _ in 0..10_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            seeds.push(x);
+        }
+        for seed in seeds {
+            assert_eq!(
+                words(seed),
+                words_of(&Stream::seed_from_u64(seed)),
+                "{seed}"
+            );
+        }
+    }
 }
