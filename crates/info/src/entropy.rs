@@ -134,9 +134,9 @@ fn digamma_form(counts: &[u64], lead: impl FnOnce(f64) -> f64, g: impl Fn(f64, f
     })
 }
 
-const XLOGX_TABLE: usize = 4096;
+pub(crate) const XLOGX_TABLE: usize = 4096;
 
-fn xlogx_table() -> &'static [f64] {
+pub(crate) fn xlogx_table() -> &'static [f64] {
     static T: OnceLock<Vec<f64>> = OnceLock::new();
     T.get_or_init(|| {
         (0..XLOGX_TABLE)
@@ -154,7 +154,7 @@ fn xlogx_table() -> &'static [f64] {
 
 /// `log2 n` for `n < XLOGX_TABLE` (`f64::log2` of each, looked up: entropies of short series
 /// take the log of the same few totals again and again).
-fn log2_table() -> &'static [f64] {
+pub(crate) fn log2_table() -> &'static [f64] {
     static T: OnceLock<Vec<f64>> = OnceLock::new();
     T.get_or_init(|| (0..XLOGX_TABLE).map(|n| (n as f64).log2()).collect())
 }
@@ -670,6 +670,15 @@ mod tests {
                 .collect();
             assert_eq!(
                 plugin_entropy_short(&counts).to_bits(),
+                plugin_entropy(&counts).to_bits(),
+                "{counts:?}"
+            );
+            let (short, total) = (
+                crate::short_entropy::ShortEntropy::new(),
+                counts.iter().sum(),
+            );
+            assert_eq!(
+                short.of(&counts, total, short.log2(total)).to_bits(),
                 plugin_entropy(&counts).to_bits(),
                 "{counts:?}"
             );

@@ -137,6 +137,7 @@ pub mod partition;
 pub mod pid;
 pub mod separable;
 pub mod shannon;
+pub mod short_entropy;
 mod special;
 pub mod streaming;
 pub mod symbol;

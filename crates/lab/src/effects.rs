@@ -18,8 +18,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::experiment::EvaluatedPolicy;
 use crate::findings::{self, PolicyPoint};
-use crate::measures::{Measure, RunMeasures};
-use crate::stats::{Estimate, Welford, Z95};
+use crate::measures::{Measure, MeasuresFold, RunMeasures};
+use crate::stats::{Estimate, Z95};
 
 /// A power ladder that cannot be used.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -179,21 +179,19 @@ pub fn power_findings(policies: &[PolicyRuns], ladder: &[u64], n: u64) -> Vec<[O
     let mut order: Vec<usize> = (0..rungs.len()).collect();
     order.sort_by_key(|&i| rungs[i]);
     for p in policies {
-        let mut acc = [Welford::default(); Measure::COUNT];
+        let mut acc = MeasuresFold::default();
         let mut pushed = 0;
         for &i in &order {
             // Increasing in `order`, so each run is pushed once.
             let r = rungs[i].min(p.runs.len());
             for run in &p.runs[pushed..r] {
-                for (a, &x) in acc.iter_mut().zip(&run.0) {
-                    a.push(x);
-                }
+                acc.push(run);
             }
             pushed = r;
             points[i].push(PolicyPoint {
                 number: p.number,
                 first_move: p.first_move,
-                measures: acc.map(|a| a.estimate()),
+                measures: acc.estimates(),
                 predicted_h_action: p.predicted_h_action,
                 fr_action: p.fr_action,
             });
@@ -349,23 +347,15 @@ struct Folded {
 }
 
 impl Folded {
-    fn of(p: &PolicyRuns) -> Folded {
-        // The running estimates of every measure side by side, in one pass over the runs.
-        let mut all = [Welford::default(); Measure::COUNT];
-        let mut even = [Welford::default(); Measure::COUNT];
-        for (i, run) in p.runs.iter().enumerate() {
-            for (a, &x) in all.iter_mut().zip(&run.0) {
-                a.push(x);
-            }
-            if i % 2 == 0 {
-                for (a, &x) in even.iter_mut().zip(&run.0) {
-                    a.push(x);
-                }
-            }
+    /// `p`'s estimates, given those over all its runs (`RunMeasures::estimates` of them).
+    fn of(p: &PolicyRuns, all: [Estimate; Measure::COUNT]) -> Folded {
+        let mut even = MeasuresFold::default();
+        for run in p.runs.iter().step_by(2) {
+            even.push(run);
         }
         Folded {
-            all: all.map(|a| a.estimate()),
-            even: even.map(|a| a.estimate()),
+            all,
+            even: even.estimates(),
         }
     }
 }
@@ -432,10 +422,29 @@ fn same_runs(folded: &[Folded], m: Measure, lowest: bool) -> Effect {
 /// Every effect of one trial, in the order of [`EFFECTS`], from its policies `1 … K` in
 /// history order (at least one), each with the same number of runs.
 pub fn trial_effects(policies: &[PolicyRuns]) -> [Effect; EFFECT_COUNT] {
+    let all: Vec<_> = policies
+        .iter()
+        .map(|p| RunMeasures::estimates(p.runs))
+        .collect();
+    trial_effects_with(policies, &all)
+}
+
+/// [`trial_effects`], given every policy's estimates over all its runs (`all[k]` is
+/// [`RunMeasures::estimates`] of `policies[k].runs`, as an evaluation holds them): the same
+/// effects bit for bit, without folding every run again.
+pub(crate) fn trial_effects_with(
+    policies: &[PolicyRuns],
+    all: &[[Estimate; Measure::COUNT]],
+) -> [Effect; EFFECT_COUNT] {
     assert!(!policies.is_empty(), "a trial has at least one policy");
+    assert_eq!(policies.len(), all.len(), "one set of estimates per policy");
     let n = policies[0].runs.len();
     debug_assert!(policies.iter().all(|p| p.runs.len() == n));
-    let folded: Vec<Folded> = policies.iter().map(Folded::of).collect();
+    let folded: Vec<Folded> = policies
+        .iter()
+        .zip(all)
+        .map(|(p, &a)| Folded::of(p, a))
+        .collect();
     let f = &folded[..];
     EFFECTS.map(|kind| match kind {
         EffectKind::Learning(m) => learning(f, m),

@@ -2,12 +2,12 @@
 //! total reward, and the uniform-state predictions. The reward binning rules live here and
 //! nowhere else.
 
-use entrobot_info::entropy::plugin_entropy_short;
 use entrobot_info::plugin_entropy;
+use entrobot_info::short_entropy::ShortEntropy;
 use entrobot_sim::lanes::RunTally;
 use entrobot_sim::{Action, Policy, SensorState};
 
-use crate::stats::{Estimate, Welford};
+use crate::stats::Estimate;
 
 /// A binning of the continuous reward.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -149,13 +149,46 @@ impl RunMeasures {
     pub fn estimates<'a>(
         runs: impl IntoIterator<Item = &'a RunMeasures>,
     ) -> [Estimate; Measure::COUNT] {
-        let mut acc = [Welford::default(); Measure::COUNT];
+        let mut acc = MeasuresFold::default();
         for run in runs {
-            for (a, &x) in acc.iter_mut().zip(&run.0) {
-                a.push(x);
-            }
+            acc.push(run);
         }
-        acc.map(|a| a.estimate())
+        acc.estimates()
+    }
+}
+
+/// Every measure's [`Welford`](crate::stats::Welford) fold side by side, laid out measure by
+/// measure (one count, then the means and the sums of squares as arrays), so that the six
+/// updates of a run can be vector operations: bit for bit six `Welford` folds (the same
+/// operations on each measure; a test compares them).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct MeasuresFold {
+    n: u64,
+    mean: [f64; Measure::COUNT],
+    m2: [f64; Measure::COUNT],
+}
+
+impl MeasuresFold {
+    /// Adds the next run: [`Welford::push`](crate::stats::Welford::push) of each measure.
+    #[inline]
+    pub(crate) fn push(&mut self, run: &RunMeasures) {
+        self.n += 1;
+        let n = self.n as f64;
+        for ((mean, m2), &x) in self.mean.iter_mut().zip(&mut self.m2).zip(&run.0) {
+            let d = x - *mean;
+            *mean += d / n;
+            *m2 += d * (x - *mean);
+        }
+    }
+
+    /// [`Welford::estimate`](crate::stats::Welford::estimate) of each measure.
+    pub(crate) fn estimates(&self) -> [Estimate; Measure::COUNT] {
+        let n = self.n;
+        std::array::from_fn(|i| Estimate {
+            n,
+            mean: self.mean[i],
+            sd: (n > 1).then(|| (self.m2[i] / (n - 1) as f64).max(0.0).sqrt()),
+        })
     }
 }
 
@@ -312,23 +345,44 @@ impl RunCounts {
         let mut states = [0u64; SensorState::COUNT];
         let mut actions = [0u64; Action::COUNT];
         for (row, n) in t.pairs.chunks_exact(Action::COUNT).zip(&mut states) {
+            let row: &[u64; Action::COUNT] = row.try_into().expect("rows of 5");
             for (o, &c) in actions.iter_mut().zip(row) {
                 *o += c;
             }
-            *n = row.iter().sum();
+            *n = row[0] + row[1] + row[2] + row[3] + row[4];
         }
-        let r2: [u64; RewardBinning::R2.bins()] = std::array::from_fn(|b| t.bins[b]);
+        let r2: &[u64; RewardBinning::R2.bins()] = t.bins[..RewardBinning::R2.bins()]
+            .try_into()
+            .expect("11 bins");
         let positive: u64 = r2[1..].iter().sum();
         let r0 = [r2[0], positive];
         let r1 = [r2[0], r2[1] + r2[2], positive - r2[1] - r2[2]];
+        // Every histogram here has the same total as one of these two (integer sums of the
+        // same counts), so each `log2 n` is looked up once.
+        let moves: u64 = states.iter().sum();
+        let binned = r2[0] + positive;
+        if moves >= ShortEntropy::SMALL || binned >= ShortEntropy::SMALL {
+            return Self::tally_measures_long(t);
+        }
+        let e = ShortEntropy::new();
+        let (log2_moves, log2_binned) = (e.small_log2(moves), e.small_log2(binned));
         let mut m = RunMeasures::default();
         m.0[Measure::TotalReward.index()] = t.total_reward;
-        m.0[Measure::HState.index()] = plugin_entropy_short(&states);
-        m.0[Measure::HAction.index()] = plugin_entropy_short(&actions);
-        m.0[Measure::HR0.index()] = plugin_entropy_short(&r0);
-        m.0[Measure::HR1.index()] = plugin_entropy_short(&r1);
-        m.0[Measure::HR2.index()] = plugin_entropy_short(&r2);
+        m.0[Measure::HState.index()] = e.small(&states, moves, log2_moves);
+        m.0[Measure::HAction.index()] = e.small(&actions, moves, log2_moves);
+        m.0[Measure::HR0.index()] = e.small(&r0, binned, log2_binned);
+        m.0[Measure::HR1.index()] = e.small(&r1, binned, log2_binned);
+        m.0[Measure::HR2.index()] = e.small(r2, binned, log2_binned);
         (m, states)
+    }
+
+    /// [`RunCounts::tally_measures`] of a run too long for the tables: the measures of its
+    /// counts.
+    #[cold]
+    #[inline(never)]
+    fn tally_measures_long(t: &RunTally) -> (RunMeasures, [u64; SensorState::COUNT]) {
+        let counts = RunCounts::from_tally(t);
+        (counts.measures(), counts.states())
     }
 
     /// The R2 bin of a reward, for [`rollout_lanes_tally`].
@@ -530,7 +584,7 @@ mod tests {
         };
         for case in 0..2000 {
             // Sparse and dense tallies, one move to thousands.
-            let moves = [1, 2, 5, 200, 3000][case % 5];
+            let moves = [1, 2, 5, 200, 3000, 5000][case % 6];
             let mut t = RunTally {
                 pairs: [0; SensorState::COUNT * Action::COUNT],
                 bins: [0; entrobot_sim::lanes::TALLY_BINS],
@@ -547,6 +601,36 @@ mod tests {
             let expected = counts.measures();
             for (a, b) in m.0.iter().zip(&expected.0) {
                 assert_eq!(a.to_bits(), b.to_bits(), "case {case}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_measures_fold_is_welfords_bit_for_bit() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..300 {
+            let runs: Vec<RunMeasures> = (0..case % 40)
+                .map(|_| RunMeasures(std::array::from_fn(|m| next() * [300.0, 4.0, 1.0][m % 3])))
+                .collect();
+            let mut fold = MeasuresFold::default();
+            let mut welford = [crate::stats::Welford::default(); Measure::COUNT];
+            for run in &runs {
+                fold.push(run);
+                for (w, &x) in welford.iter_mut().zip(&run.0) {
+                    w.push(x);
+                }
+                let (a, b) = (fold.estimates(), welford.map(|w| w.estimate()));
+                for (a, b) in a.iter().zip(&b) {
+                    assert_eq!(a.n, b.n);
+                    assert_eq!(a.mean.to_bits(), b.mean.to_bits());
+                    assert_eq!(a.sd.map(f64::to_bits), b.sd.map(f64::to_bits));
+                }
             }
         }
     }

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{Job, Shard, StudyError};
 use crate::config::ExperimentConfig;
-use crate::effects::{EFFECT_COUNT, Effect, PolicyRuns, power_findings, trial_effects};
+use crate::effects::{EFFECT_COUNT, Effect, PolicyRuns, power_findings, trial_effects_with};
 use crate::experiment::reproduce_inner;
 use crate::measures::Measure;
 
@@ -74,7 +74,12 @@ impl TrialRecord {
         let rep = reproduce_inner(config, trial, false, false);
         let runs: Vec<PolicyRuns> = rep.policies.iter().map(PolicyRuns::of).collect();
         let power = power_findings(&runs, ladder, config.evaluation.runs);
-        let effects = trial_effects(&runs);
+        let all: Vec<_> = rep
+            .policies
+            .iter()
+            .map(|p| p.evaluation.estimates())
+            .collect();
+        let effects = trial_effects_with(&runs, &all);
         let records = &rep.learning.history.records;
         let mut findings = [None; 7];
         for (slot, f) in findings.iter_mut().zip(&rep.findings) {
