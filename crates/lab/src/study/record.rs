@@ -5,6 +5,10 @@
 use std::fs::File;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
+use std::thread::JoinHandle;
 
 use entrobot_sim::{Policy, PolicyRecord, SensorState};
 use serde::{Deserialize, Serialize};
@@ -215,19 +219,149 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 
 /// One line of a records file: the JSON of `value`, a tab, its checksum in hex, a newline.
 pub fn encode_line(value: &impl Serialize) -> String {
-    let json = serde_json::to_string(value).expect("records serialise");
-    format!("{json}\t{:016x}\n", fnv1a(json.as_bytes()))
+    // Written once into a buffer the size of a typical trial's line (no regrowing, no copy
+    // into a second string).
+    let mut line = Vec::with_capacity(4096);
+    serde_json::to_writer(&mut line, value).expect("records serialise");
+    let sum = fnv1a(&line);
+    line.push(b'\t');
+    line.extend(
+        (0..16)
+            .rev()
+            .map(|i| b"0123456789abcdef"[(sum >> (4 * i)) as usize & 15]),
+    );
+    line.push(b'\n');
+    String::from_utf8(line).expect("JSON is UTF-8")
 }
 
 /// Reads a records file line by line, checking every line's checksum and that the units
 /// follow each other from the shard's start. Any damage is an error naming the file and line.
+///
+/// The records after the header are read, checked and parsed by a thread of their own, a
+/// few batches ahead of the caller (a study's finish aggregates one record while the next
+/// are parsed); the caller sees them, and any error, in file order as a line-by-line read
+/// gives them.
 pub struct RecordsReader {
     path: String,
-    reader: BufReader<std::io::Take<File>>,
     line_no: u64,
     header: Header,
     next_unit: u64,
+    /// The parsed records not yet taken, in file order (reversed: the next one last).
+    ready: Vec<Result<TrialRecord, String>>,
+    reading: Reading,
+}
+
+/// Where the records after the header come from.
+enum Reading {
+    /// Not asked for yet (a caller that reads only the header starts no thread).
+    Idle(Lines),
+    /// From the reading thread, in batches; `stop` asks it to end early.
+    Thread {
+        batches: Receiver<Vec<Result<TrialRecord, String>>>,
+        stop: Arc<AtomicBool>,
+        thread: JoinHandle<()>,
+    },
+    /// Every batch was taken.
+    Done,
+}
+
+/// Records parsed per batch of the reading thread, and batches it may run ahead.
+const BATCH: usize = 64;
+const AHEAD: usize = 4;
+
+/// A records file's lines, read and checked one at a time.
+struct Lines {
+    path: String,
+    reader: BufReader<std::io::Take<File>>,
+    line_no: u64,
     buf: Vec<u8>,
+}
+
+impl Lines {
+    /// The JSON of the next line, checked; `None` at the end of the file.
+    fn next(&mut self) -> Result<Option<&str>, String> {
+        self.buf.clear();
+        let n = self
+            .reader
+            .read_until(b'\n', &mut self.buf)
+            .map_err(|e| format!("cannot read {}: {e}", self.path))?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.line_no += 1;
+        let at = || format!("{}:{}", self.path, self.line_no);
+        if self.buf.last() != Some(&b'\n') {
+            return Err(format!(
+                "{}: truncated record (no end of line): the records file is damaged",
+                at()
+            ));
+        }
+        let line = std::str::from_utf8(&self.buf[..n - 1]).map_err(|_| {
+            format!(
+                "{}: corrupted record (not UTF-8): the records file is damaged",
+                at()
+            )
+        })?;
+        let (json, sum) = line.rsplit_once('\t').ok_or_else(|| {
+            format!(
+                "{}: corrupted record (no checksum): the records file is damaged",
+                at()
+            )
+        })?;
+        if u64::from_str_radix(sum, 16).ok() != Some(fnv1a(json.as_bytes())) || sum.len() != 16 {
+            return Err(format!(
+                "{}: corrupted record (checksum mismatch): the records file is damaged",
+                at()
+            ));
+        }
+        Ok(Some(json))
+    }
+
+    /// The next record, parsed (not yet checked against the header).
+    fn next_record(&mut self) -> Option<Result<TrialRecord, String>> {
+        let json = match self.next() {
+            Ok(Some(json)) => json,
+            Ok(None) => return None,
+            Err(e) => return Some(Err(e)),
+        };
+        Some(
+            serde_json::from_str(json)
+                .map_err(|e| format!("{}:{}: corrupted record: {e}", self.path, self.line_no)),
+        )
+    }
+
+    /// Sends the records in batches until the end of the file (then an empty batch), the
+    /// first error (the last record of its batch), `stop`, or a receiver that hangs up.
+    fn send_all(mut self, to: SyncSender<Vec<Result<TrialRecord, String>>>, stop: &AtomicBool) {
+        loop {
+            let mut batch = Vec::with_capacity(BATCH);
+            let (mut end, mut failed) = (false, false);
+            while batch.len() < BATCH && !failed {
+                if stop.load(Ordering::Relaxed) {
+                    return;
+                }
+                match self.next_record() {
+                    None => {
+                        end = true;
+                        break;
+                    }
+                    Some(r) => {
+                        failed = r.is_err();
+                        batch.push(r);
+                    }
+                }
+            }
+            // Reversed, so that the receiver pops the next record off the end.
+            batch.reverse();
+            if (!batch.is_empty() && to.send(batch).is_err()) || failed {
+                return;
+            }
+            if end {
+                let _ = to.send(Vec::new());
+                return;
+            }
+        }
+    }
 }
 
 impl RecordsReader {
@@ -246,33 +380,33 @@ impl RecordsReader {
                 dir.display()
             ))
         })?;
-        let mut r = RecordsReader {
-            path,
+        let mut lines = Lines {
+            path: path.clone(),
             reader: BufReader::new(std::io::Read::take(f, len)),
             line_no: 0,
-            header: Header {
-                format: String::new(),
-                job: Job::study(ExperimentConfig::default(), 0),
-                shard: Shard::whole(0),
-            },
-            next_unit: 0,
             buf: Vec::new(),
         };
-        let text = r
-            .next_line()?
-            .ok_or_else(|| StudyError::new(format!("{}: empty records file", r.path)))?;
-        let header: Header = serde_json::from_str(&text).map_err(|e| {
-            StudyError::new(format!("{}:1: not an entrobot records header: {e}", r.path))
+        let text = lines
+            .next()
+            .map_err(StudyError::new)?
+            .ok_or_else(|| StudyError::new(format!("{path}: empty records file")))?;
+        let header: Header = serde_json::from_str(text).map_err(|e| {
+            StudyError::new(format!("{path}:1: not an entrobot records header: {e}"))
         })?;
         if header.format != FORMAT {
             return Err(StudyError::new(format!(
-                "{}:1: unknown records format {:?} (expected {FORMAT})",
-                r.path, header.format
+                "{path}:1: unknown records format {:?} (expected {FORMAT})",
+                header.format
             )));
         }
-        r.next_unit = header.shard.start;
-        r.header = header;
-        Ok(r)
+        Ok(RecordsReader {
+            path,
+            line_no: 1,
+            next_unit: header.shard.start,
+            header,
+            ready: Vec::new(),
+            reading: Reading::Idle(lines),
+        })
     }
 
     /// The header.
@@ -296,49 +430,76 @@ impl RecordsReader {
         self.line_no
     }
 
-    /// The next line, checked.
-    fn next_line(&mut self) -> Result<Option<String>, StudyError> {
-        self.buf.clear();
-        let n = self
-            .reader
-            .read_until(b'\n', &mut self.buf)
-            .map_err(|e| StudyError::new(format!("cannot read {}: {e}", self.path)))?;
-        if n == 0 {
-            return Ok(None);
+    /// The next parsed line from the reading thread (started on the first call), `None` at
+    /// the end of the file.
+    fn next_parsed(&mut self) -> Option<Result<TrialRecord, String>> {
+        if let Some(r) = self.ready.pop() {
+            return Some(r);
         }
-        self.line_no += 1;
-        let at = format!("{}:{}", self.path, self.line_no);
-        if self.buf.last() != Some(&b'\n') {
-            return Err(StudyError::new(format!(
-                "{at}: truncated record (no end of line): the records file is damaged"
-            )));
+        if matches!(self.reading, Reading::Idle(_)) {
+            let Reading::Idle(lines) = std::mem::replace(&mut self.reading, Reading::Done) else {
+                unreachable!("matched above")
+            };
+            let (to, batches) = sync_channel(AHEAD);
+            let stop = Arc::new(AtomicBool::new(false));
+            let flag = Arc::clone(&stop);
+            match std::thread::Builder::new()
+                .name("records".into())
+                .spawn(move || lines.send_all(to, &flag))
+            {
+                Ok(thread) => {
+                    self.reading = Reading::Thread {
+                        batches,
+                        stop,
+                        thread,
+                    }
+                }
+                Err(e) => return Some(Err(format!("cannot read {}: {e}", self.path))),
+            }
         }
-        let line = std::str::from_utf8(&self.buf[..n - 1]).map_err(|_| {
-            StudyError::new(format!(
-                "{at}: corrupted record (not UTF-8): the records file is damaged"
-            ))
-        })?;
-        let (json, sum) = line.rsplit_once('\t').ok_or_else(|| {
-            StudyError::new(format!(
-                "{at}: corrupted record (no checksum): the records file is damaged"
-            ))
-        })?;
-        if u64::from_str_radix(sum, 16).ok() != Some(fnv1a(json.as_bytes())) || sum.len() != 16 {
-            return Err(StudyError::new(format!(
-                "{at}: corrupted record (checksum mismatch): the records file is damaged"
-            )));
+        let Reading::Thread { batches, .. } = &self.reading else {
+            return None;
+        };
+        match batches.recv() {
+            Ok(mut batch) if !batch.is_empty() => {
+                let next = batch.pop();
+                self.ready = batch;
+                next
+            }
+            done => {
+                // The end of the file (an empty batch); a thread that stopped before it sent
+                // one (after the error it sent last, or a failure) ends the records with an
+                // error rather than silently.
+                self.stop_reading();
+                done.is_err()
+                    .then(|| Err(format!("cannot read {}: the reading stopped", self.path)))
+            }
         }
-        Ok(Some(json.to_string()))
+    }
+
+    /// Ends the reading thread, if any, and waits for it.
+    fn stop_reading(&mut self) {
+        if let Reading::Thread {
+            batches,
+            stop,
+            thread,
+        } = std::mem::replace(&mut self.reading, Reading::Done)
+        {
+            stop.store(true, Ordering::Relaxed);
+            // Hang up first: a thread waiting to send sees it and ends.
+            drop(batches);
+            let _ = thread.join();
+        }
     }
 
     /// The next record, `None` at the end of the file.
     pub fn next_record(&mut self) -> Result<Option<TrialRecord>, StudyError> {
-        let Some(json) = self.next_line()? else {
+        let Some(parsed) = self.next_parsed() else {
             return Ok(None);
         };
+        self.line_no += 1;
+        let rec = parsed.map_err(StudyError::new)?;
         let at = format!("{}:{}", self.path, self.line_no);
-        let rec: TrialRecord = serde_json::from_str(&json)
-            .map_err(|e| StudyError::new(format!("{at}: corrupted record: {e}")))?;
         let (point, trial) = self.header.job.unit(rec.unit);
         if rec.unit != self.next_unit
             || rec.unit >= self.header.shard.end
@@ -353,6 +514,12 @@ impl RecordsReader {
         }
         self.next_unit += 1;
         Ok(Some(rec))
+    }
+}
+
+impl Drop for RecordsReader {
+    fn drop(&mut self) {
+        self.stop_reading();
     }
 }
 
