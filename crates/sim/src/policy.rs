@@ -1,6 +1,6 @@
 //! Policies: for each state, one action or RAND (a uniform draw over all actions).
 
-use std::fmt;
+use std::fmt::{self, Write};
 
 use crate::robot::{Action, SensorState};
 
@@ -113,10 +113,15 @@ impl Policy {
         if self.is_random() {
             return "rand".into();
         }
-        SensorState::all()
-            .filter_map(|s| self.robot_action(s).map(|a| format!("{}={}", s.bits(), a)))
-            .collect::<Vec<_>>()
-            .join(",")
+        // One string written in place (a study writes every trial's final policy).
+        let mut out = String::with_capacity(4 * SensorState::COUNT);
+        for (s, a) in SensorState::all().filter_map(|s| self.robot_action(s).map(|a| (s, a))) {
+            if !out.is_empty() {
+                out.push(',');
+            }
+            write!(out, "{}={}", s.bits(), a).expect("writing to a String");
+        }
+        out
     }
 }
 
