@@ -38,14 +38,14 @@ def _draw_seed(rng: np.random.Generator) -> int:
 
 
 class RobotEnv(gym.Env):
-    """The square robot with four floor sensors in its arena (SPEC §2–4).
+    """The square robot with four floor sensors in its arena (docs/model.md §1–4).
 
     Observation: the sensor state, ``Discrete(16)`` (bitmask FL=1, FR=2, RL=4, RR=8).
     Action: ``Discrete(5)``, F L R A N in that order. Reward: the paper's points. Never
     terminates; truncated after ``max_moves`` moves (default: ``evaluation_moves``, 200).
 
     ``reset(seed=S)`` seeds the world's motion noise with the world stream of learning trial 0
-    of master seed ``S`` (SPEC §8), so replaying a learning trial's actions reproduces it;
+    of master seed ``S`` (docs/model.md §8), so replaying a learning trial's actions reproduces it;
     ``reset()`` draws the master seed from ``self.np_random``.
 
     Every configuration key is a keyword argument ``section_key`` (``world_turn_noise_max=0``,

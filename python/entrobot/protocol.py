@@ -6,16 +6,16 @@ before the end?
 policy, at training step 0) for ``runs`` runs of exactly ``moves`` steps on environments made
 by a factory. An episode that ends early (terminated or truncated) is reset with the next
 seed of the run's stream and the run goes on. Run ``r`` of checkpoint ``c`` draws its episode
-seeds from the stream of ``(seed, trial, c, r)`` (SPEC §8), so the numbers are reproducible
+seeds from the stream of ``(seed, trial, c, r)`` (docs/model.md §8), so the numbers are reproducible
 and do not depend on how the policies were produced.
 
 Per run: the plug-in entropies (bits, from :mod:`entrobot.info`) of the states, the actions
 and the binned rewards (``R0``: the reward's sign −, 0, +; ``R2``: the distinct reward values
 when there are at most 16, else 10 equal-width bins over the observed range; both
 overridable), and the total reward. Per checkpoint: the uniform-state prediction of ``H(A)``
-over the states met by any checkpoint's runs (SPEC §7). Over the checkpoints, from the Rust
-core (``entrobot-lab``): the effects of SPEC §10 (learning effect, cross-fitted rebound,
-reward dip) and the generalised findings C1–C4 of SPEC §9, decided by its "higher" rule.
+over the states met by any checkpoint's runs (docs/model.md §7). Over the checkpoints, from the Rust
+core (``entrobot-lab``): the effects of docs/model.md §10 (learning effect, cross-fitted rebound,
+reward dip) and the generalised findings C1–C4 of docs/model.md §9, decided by its "higher" rule.
 
 An entrobot :class:`Policy` on :class:`~entrobot.RobotEnv` is evaluated by the Rust kernel:
 its runs are exactly those ``entrobot reproduce`` makes with
@@ -55,7 +55,7 @@ R2_BINS = 10
 
 
 class Policy:
-    """A robot policy (SPEC §5) as ``entrobot evaluate --policy`` takes it:
+    """A robot policy (docs/model.md §5) as ``entrobot evaluate --policy`` takes it:
     ``"none=F,FL=R,FR=A"`` (unlisted states are RAND; ``"rand"`` is all-RAND). Frozen runs
     of it on :class:`~entrobot.RobotEnv` go through the Rust evaluation kernel."""
 
@@ -77,7 +77,7 @@ class Policy:
 class Stochastic:
     """A frozen policy that draws: ``Stochastic(fn)`` with ``fn(obs, rng) -> action``, ``rng``
     a ``numpy.random.Generator`` seeded from the agent stream of the run's
-    ``(seed, trial, checkpoint, run)`` (SPEC §8), so its draws are reproducible and independent
+    ``(seed, trial, checkpoint, run)`` (docs/model.md §8), so its draws are reproducible and independent
     of the environment's. (The uniform-state prediction makes one draw per state.)"""
 
     def __init__(self, fn: Callable[[Any, np.random.Generator], Any]) -> None:
@@ -248,7 +248,7 @@ def _default_r2(all_rewards: np.ndarray) -> tuple[Callable[[np.ndarray], list[An
 
 class Result:
     """A checkpoints result: ``summary`` (one record per checkpoint, like summary.csv),
-    ``runs`` (one record per run, like runs.csv), ``effects`` (SPEC §10, with ``value`` and
+    ``runs`` (one record per run, like runs.csv), ``effects`` (docs/model.md §10, with ``value`` and
     ``se``), ``findings`` (C1–C4), and the document the Rust core analysed (``document``)."""
 
     def __init__(self, document: dict[str, Any], analysis: dict[str, Any]) -> None:

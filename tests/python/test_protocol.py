@@ -76,7 +76,7 @@ def test_frozen_lake_by_hand(tmp_path):
     # to_goal over those 9 states: D at 0, 4, 10; R at the other 6.
     assert s[3]["predicted_H_action"] == pytest.approx(H(3, 6), abs=1e-12)
 
-    # Effects (SPEC §10): identical runs, so every standard error over all runs is 0.
+    # Effects (model §10): identical runs, so every standard error over all runs is 0.
     e = res.effect("learning_H_state")
     assert e["value"] == pytest.approx(math.log2(6) - H(1, 1, 1, 9), abs=1e-12)
     assert e["se"] == 0.0

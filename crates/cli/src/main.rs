@@ -517,7 +517,7 @@ fn cmd_evaluate(a: EvaluateArgs, out: &mut dyn Write) -> Result<()> {
         Policy::parse_robot(&a.policy).with_context(|| format!("--policy {}", a.policy))?;
     let moves = KeyFlag("evaluation.moves", "--moves", a.moves);
     let mut config = a.config.load(&[&a.seed, &a.runs, &moves])?.into_config();
-    // A user's policy is policy number 0 of trial 0 (SPEC §8 streams), or checkpoint K.
+    // A user's policy is policy number 0 of trial 0 (model §8 streams), or checkpoint K.
     let number = match a.checkpoint {
         Some(k) => {
             config.evaluation.policies = entrobot_lab::EvaluatedPolicies::Checkpoints;

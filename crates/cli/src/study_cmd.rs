@@ -68,8 +68,8 @@ pub struct SweepArgs {
     #[arg(long, value_parser = flags::seed, allow_negative_numbers = true)]
     seed: Option<u64>,
     /// Also decide every finding on the first r runs of each policy, for each r of this
-    /// comma-separated list (point_power.csv) [default: SPEC §10's ladder of each point's
-    /// runs per policy; r above a point's runs is refused].
+    /// comma-separated list (point_power.csv) [default: the ladder of docs/model.md §10 for
+    /// each point's runs per policy; r above a point's runs is refused].
     #[arg(long, value_name = "r,r,...", value_parser = parse_ladder)]
     power_ladder: Option<Ladder>,
     #[command(flatten)]

@@ -1,14 +1,14 @@
 //! The "checkpoints" result kind (issue 17): a sequence of frozen policies of one training
 //! run — any agent's, on any environment with discrete states and actions — each evaluated
 //! by `runs` frozen runs of `moves` moves, analysed as a study of one trial: per-run measures,
-//! the summary per checkpoint, the effects of SPEC §10 and the generalised findings C1–C4 of
-//! SPEC §9 (C5 and C6 name moves and states of the robot, and are left out).
+//! the summary per checkpoint, the effects of model §10 and the generalised findings C1–C4 of
+//! model §9 (C5 and C6 name moves and states of the robot, and are left out).
 //!
 //! The runs themselves come from the caller (the Python protocol steps the environment) or,
 //! for robot policies on the robot's world, from [`evaluate_robot`], the lab's own
 //! evaluation kernel. Either way checkpoint `c` (from 1; checkpoint 1 is the untrained
 //! policy) and run `r` draw from the streams of `(seed, trial, c, r)`
-//! ([`StreamPath::Checkpoint`], SPEC §8), so the numbers do not depend on how the policies
+//! ([`StreamPath::Checkpoint`], model §8), so the numbers do not depend on how the policies
 //! were produced. The files are written and read back by [`crate::results::checkpoints`].
 
 use std::collections::BTreeMap;
@@ -188,9 +188,9 @@ pub struct Analysis {
     pub measured: [bool; Measure::COUNT],
     /// Every measure of every checkpoint, over its runs (`None` where not measured).
     pub points: Vec<PolicyPoint>,
-    /// The effects of SPEC §10 in the order of [`EFFECTS`] (empty for unmeasured measures).
+    /// The effects of model §10 in the order of [`EFFECTS`] (empty for unmeasured measures).
     pub effects: [Effect; EFFECT_COUNT],
-    /// C1, C2s, C2a, C3 and C4, decided by SPEC §9's "higher" rule.
+    /// C1, C2s, C2a, C3 and C4, decided by model §9's "higher" rule.
     pub findings: Vec<Finding>,
 }
 

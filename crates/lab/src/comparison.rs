@@ -1,4 +1,4 @@
-//! How one trial compares with the paper's (SPEC §9): whether it is paper-like, where its
+//! How one trial compares with the paper's (model §9): whether it is paper-like, where its
 //! changes in the states `none`, `FL`, `FR`, `FL+FR` depart from the paper's Table 1, and the
 //! first paper-like trial of a seed, so that a first `reproduce` says that one trial is one
 //! sample and where a trial like the paper's is.

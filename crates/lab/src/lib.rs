@@ -3,7 +3,7 @@
 //! The laboratory of entrobot: it joins the simulator (`entrobot-sim`) to the
 //! information-theory toolkit (`entrobot-info`). It holds the experiment configuration, the
 //! protocol of the paper (one learning trial, every policy of its history evaluated by frozen
-//! runs), the measures of SPEC §7 with the reward binnings, the findings of SPEC §9 (their
+//! runs), the measures of model §7 with the reward binnings, the findings of model §9 (their
 //! only implementation), terminal tables and the result files.
 //!
 //! What it is **not**: it draws no figures (that is the report's job, reading the files

@@ -1,4 +1,4 @@
-//! Summary statistics over runs: mean, standard error and the 95% half-width of SPEC §6.
+//! Summary statistics over runs: mean, standard error and the 95% half-width of model §6.
 
 use serde::Serialize;
 
@@ -34,7 +34,7 @@ impl Estimate {
         w.estimate()
     }
 
-    /// Standard error `s / √n`, 0 when `n = 1` (SPEC §9).
+    /// Standard error `s / √n`, 0 when `n = 1` (model §9).
     pub fn se(&self) -> f64 {
         self.sd.map_or(0.0, |s| s / (self.n as f64).sqrt())
     }

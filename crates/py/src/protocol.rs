@@ -1,6 +1,6 @@
 //! Backs `entrobot.protocol` and `entrobot.sb3`: the "checkpoints" result kind of
 //! `entrobot_lab::checkpoints` — the episode seeds of every run, the robot's own evaluation
-//! of robot policies, the analysis (summary, SPEC §10 effects, findings C1–C4), and the
+//! of robot policies, the analysis (summary, model §10 effects, findings C1–C4), and the
 //! files, written and read back with their validation. JSON text in and out.
 
 use std::path::Path;

@@ -11,7 +11,7 @@
 //!
 //! | module | role |
 //! |---|---|
-//! | [`world`] | the robot world of SPEC §2–4: arena, pose, sensors, actions with noise, rewards |
+//! | [`world`] | the robot world of model §1–4: arena, pose, sensors, actions with noise, rewards |
 //! | [`robot`] | the five [`Action`]s and the 16 [`SensorState`]s |
 //! | [`body`] | the robot's body outline at a pose, for renderers ([`body_corners`]) |
 //! | [`env`](mod@env) | the [`Environment`] trait (Gymnasium-style `reset`/`step`) learners drive |

@@ -1,4 +1,4 @@
-//! The answer of a study (SPEC §10): the power ladder equals studies at those runs, the
+//! The answer of a study (model §10): the power ladder equals studies at those runs, the
 //! default runs per policy is the configuration's, the effects and the stated answer exist.
 
 use std::path::Path;

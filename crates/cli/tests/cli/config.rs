@@ -200,7 +200,7 @@ fn every_numeric_key_has_a_range_that_keeps_results_finite() {
     assert!(text.contains("moves = 9007199254740992"), "{text}");
     // `entrobot config` prints each numeric key's range in its comment.
     let text = crate::ok(&["config"]);
-    assert!(text.contains("# Master seed: decides every random stream (SPEC §8). Range: 0 to 2^63 − 1.\nseed = 1\n"), "{text}");
+    assert!(text.contains("# Master seed: decides every random stream (docs/model.md §8). Range: 0 to 2^63 − 1.\nseed = 1\n"), "{text}");
     for (key, range) in [
         ("arena_width", "(0, 1e6]"),
         ("arena_height", "(0, 1e6]"),

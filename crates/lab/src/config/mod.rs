@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum EvaluatedPolicies {
-    /// Every policy of the history (SPEC §6, the paper's protocol).
+    /// Every policy of the history (model §6, the paper's protocol).
     #[default]
     History,
     /// The policy in effect at every learning-time checkpoint (moves 0, 10, 20, …) and the
@@ -34,7 +34,7 @@ pub enum EvaluatedPolicies {
     Checkpoints,
 }
 
-/// The frozen-policy evaluation protocol (SPEC §6), the `[evaluation]` section.
+/// The frozen-policy evaluation protocol (model §6), the `[evaluation]` section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct EvaluationParams {
@@ -60,7 +60,7 @@ impl Default for EvaluationParams {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct ExperimentConfig {
-    /// The master seed: it decides every random stream (SPEC §8).
+    /// The master seed: it decides every random stream (model §8).
     pub seed: u64,
     /// The robot world.
     pub world: WorldParams,

@@ -30,7 +30,7 @@ impl ExperimentConfig {
 # Lengths in cm, angles in radians, rewards in points. Each note ends with the key's range
 # (values outside it are refused): within them every reward, measure and output is finite.
 
-# Master seed: decides every random stream (SPEC §8). Range: 0 to 2^63 − 1.
+# Master seed: decides every random stream (docs/model.md §8). Range: 0 to 2^63 − 1.
 seed = {seed}
 
 [world]
@@ -85,7 +85,7 @@ pub fn learner_section(params: &LearnerParams) -> String {
     let kind = params.kind;
     let what = match kind {
         LearnerKind::Paper => {
-            "the paper's on-policy Monte Carlo control with one-step values (SPEC §5)"
+            "the paper's on-policy Monte Carlo control with one-step values (docs/model.md §5)"
         }
         LearnerKind::MonteCarlo => {
             "on-policy Monte Carlo control with returns to the episode's end"

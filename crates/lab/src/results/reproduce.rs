@@ -32,7 +32,7 @@ pub const TRAJECTORIES: &str = "trajectories.csv";
 pub const RUNS: &str = "runs.csv";
 /// One row per policy: estimates of every measure.
 pub const SUMMARY: &str = "summary.csv";
-/// The findings of SPEC §9 for the trial.
+/// The findings of model §9 for the trial.
 pub const FINDINGS: &str = "findings.json";
 
 /// `manifest.json` of a reproduction: what produced the directory.
@@ -47,7 +47,7 @@ pub struct ReproduceManifest {
     pub build: Build,
     /// The master seed.
     pub seed: u64,
-    /// The trial index (SPEC §8: its stream index; 0 unless `--trial`; 0 when read from a
+    /// The trial index (model §8: its stream index; 0 unless `--trial`; 0 when read from a
     /// directory written before it was recorded).
     #[serde(default)]
     pub trial: u64,

@@ -28,7 +28,7 @@ pub const LOCK: &str = ".lock";
 pub const TRIALS: &str = "trials.csv";
 /// One row per trial of a sweep, with its point and swept values.
 pub const SWEEP_TRIALS: &str = "sweep_trials.csv";
-/// The effects of SPEC §10, one row per trial of a study, with their standard errors.
+/// The effects of model §10, one row per trial of a study, with their standard errors.
 pub const EFFECTS_CSV: &str = "effects.csv";
 /// The effects of each trial of a sweep, with its point and swept values.
 pub const SWEEP_EFFECTS: &str = "sweep_effects.csv";
@@ -353,7 +353,7 @@ pub fn read_power(path: &Path) -> Result<Vec<PowerRow>, ReadError> {
         .collect()
 }
 
-/// One row of `effects.csv`: the effects of SPEC §10 of one trial.
+/// One row of `effects.csv`: the effects of model §10 of one trial.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EffectsRow {
     /// The trial.
@@ -440,7 +440,7 @@ pub struct AnswerRung {
     pub fractions: std::collections::BTreeMap<String, Option<f64>>,
 }
 
-/// The `answer` object of a study's `summary.json` (SPEC §10): the question answered from
+/// The `answer` object of a study's `summary.json` (model §10): the question answered from
 /// the study's numbers alone, as text lines and the numbers they state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Answer {

@@ -1,4 +1,4 @@
-//! The answer to the paper's question over a study's trials (SPEC §10): the findings along
+//! The answer to the paper's question over a study's trials (model §10): the findings along
 //! the power ladder, the effects over trials (all and paper-like), the per-trial
 //! `effects.csv` rows, and the stated answer built from those numbers alone.
 

@@ -131,7 +131,7 @@ pub(super) fn stage_all(
         files::trial_columns()
     };
     let (trials_path, mut trials_csv) = stream_csv(st, out, trials_name, &trials_header)?;
-    // The per-trial effects (SPEC §10), streamed beside the trials in the same order.
+    // The per-trial effects (model §10), streamed beside the trials in the same order.
     let (effects_name, effects_header) = if sweep {
         (files::SWEEP_EFFECTS, files::sweep_effects_columns(&keys))
     } else {

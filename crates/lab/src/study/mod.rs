@@ -4,7 +4,7 @@
 //! one per combination of its plan) times a number of trials per point. Its **units** are
 //! the `(point, trial)` pairs in order, point-major: unit `u` is trial `u mod trials` of
 //! point `u div trials`. Each unit is exactly [`crate::experiment::reproduce`] of its point's
-//! configuration and trial index (SPEC §8: trial `i` uses stream index `i`), summarised as a
+//! configuration and trial index (model §8: trial `i` uses stream index `i`), summarised as a
 //! [`TrialRecord`] with the findings decided by [`crate::findings::decide`].
 //!
 //! A run appends one checksummed line per unit to `records.jsonl`, in unit order, block by
@@ -121,7 +121,7 @@ pub struct Job {
     pub points: Vec<Point>,
     /// The sweep's figure (`None` for a study).
     pub figure: Option<FigureSpec>,
-    /// The requested power ladder (`--power-ladder`), `None` for SPEC §10's default ladder of
+    /// The requested power ladder (`--power-ladder`), `None` for model §10's default ladder of
     /// each point's runs per policy.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub power_ladder: Option<Vec<u64>>,
@@ -142,7 +142,7 @@ impl Job {
         }
     }
 
-    /// The power ladder of point `p` (SPEC §10): the requested rungs or the default for its
+    /// The power ladder of point `p` (model §10): the requested rungs or the default for its
     /// runs per policy, ending with them; refused when a rung exceeds them.
     pub fn ladder(&self, p: usize) -> Result<Vec<u64>, crate::effects::LadderError> {
         crate::effects::ladder_for(

@@ -1,4 +1,4 @@
-//! The robot world of SPEC §2–4: arena, pose, the four corner sensors, the five actions with
+//! The robot world of model §1–4: arena, pose, the four corner sensors, the five actions with
 //! their noise, and the reward rules.
 //!
 //! Geometry is exact: with both noise terms set to zero the world is deterministic, and a
@@ -17,7 +17,7 @@ mod params;
 
 pub use params::{ForwardStop, MAX_COUNT, MAX_LENGTH, ParamError, Pose, WorldParams, wrap_angle};
 
-/// Points of reward per cm travelled forward (one point per 10 cm, SPEC §4).
+/// Points of reward per cm travelled forward (one point per 10 cm, model §4).
 pub const POINTS_PER_CM: f64 = 0.1;
 /// Reward of a path-clearing 90° turn (L or R).
 pub const QUARTER_TURN_REWARD: f64 = 2.0;
@@ -96,7 +96,7 @@ pub(crate) fn small_sin_cos(e: f64) -> (f64, f64) {
     (sin, cos)
 }
 
-/// The robot in its arena: the [`Environment`] of SPEC §2–4.
+/// The robot in its arena: the [`Environment`] of model §1–4.
 ///
 /// The heading is kept as its cosine and sine, rotated by each turn, so a step needs no
 /// trigonometric call of the whole heading. The sensor state is computed once per step.
@@ -430,7 +430,7 @@ impl RobotWorld {
         tx.min(ty)
     }
 
-    /// Takes `action`; returns the next state and the reward (SPEC §3–4).
+    /// Takes `action`; returns the next state and the reward (model §3–4).
     #[inline(always)]
     pub fn step_action(&mut self, action: Action) -> Step<Pose> {
         let before = self.state;

@@ -1,10 +1,10 @@
-//! The parameters of the robot world (SPEC §2–3) and their validation, and the robot's pose.
+//! The parameters of the robot world (model §1–3) and their validation, and the robot's pose.
 
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 use serde::{Deserialize, Serialize};
 
-/// Where a forward move stops (a SPEC §3 **Choice**).
+/// Where a forward move stops (a model §3 **Choice**).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum ForwardStop {
@@ -18,7 +18,7 @@ pub enum ForwardStop {
 
 /// The parameters of the robot world. Lengths in cm, angles in radians.
 ///
-/// Defaults are the paper's (SPEC §2–3). Validate with [`WorldParams::validate`] (which
+/// Defaults are the paper's (model §1–3). Validate with [`WorldParams::validate`] (which
 /// [`RobotWorld::new`](crate::RobotWorld::new) calls).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

@@ -145,7 +145,7 @@ fn same_seed_same_trial() {
     assert_ne!(trial(43, 502).steps, a.steps);
 }
 
-/// SPEC §5's greedy rule recomputed from scratch, independently of the learner's
+/// model §5's greedy rule recomputed from scratch, independently of the learner's
 /// bookkeeping: the sample mean (or the best reward) of every tried action, the largest
 /// positive one, ties kept on `current`, else the first in action order.
 fn reference_greedy(
