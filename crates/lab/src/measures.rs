@@ -385,12 +385,26 @@ impl RunCounts {
         (counts.measures(), counts.states())
     }
 
-    /// The R2 bin of a reward, for [`rollout_lanes_tally`].
+    /// The R2 bin of a reward, for [`rollout_lanes_tally`]: [`RewardBinning::finest_bin`]
+    /// for every input (a test compares them), computed for the lane kernel.
+    ///
+    /// The lane loops are compiled for AVX2 and AVX-512, where `f64::ceil` is one
+    /// instruction: `⌈r⌉` plus 2^52 holds the integer in its low bits, for four instructions
+    /// fewer per vector of rewards than `finest_bin`'s rounding by 2^52 without a ceiling.
+    /// (On the baseline instruction set, `ceil` is a libm call, and the lanes slower anyway.)
     ///
     /// [`rollout_lanes_tally`]: entrobot_sim::lanes::rollout_lanes_tally
     #[inline(always)]
     pub fn tally_bin(reward: f64) -> usize {
-        RewardBinning::finest_bin(reward)
+        const TWO_52: f64 = 4_503_599_627_370_496.0;
+        let ceil = ((reward.ceil() + TWO_52).to_bits() & 15) as usize;
+        if reward <= 0.0 {
+            0
+        } else if reward > 9.0 {
+            10
+        } else {
+            ceil
+        }
     }
 
     /// Empty counts that also keep the sequences of up to `moves` moves (more grow them).
@@ -543,6 +557,7 @@ mod tests {
         }
     }
 
+    /// Both ways of taking the R2 bin, on edge values and 200 000 random rewards.
     #[test]
     fn finest_bin_equals_the_truncating_ceiling() {
         let mut values = vec![
@@ -570,6 +585,7 @@ mod tests {
         }
         for r in values {
             assert_eq!(RewardBinning::finest_bin(r), ceil_bin(r), "r = {r:e}");
+            assert_eq!(RunCounts::tally_bin(r), ceil_bin(r), "tally_bin, r = {r:e}");
         }
     }
 
