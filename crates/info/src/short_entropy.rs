@@ -66,15 +66,28 @@ impl ShortEntropy {
     pub fn small(&self, counts: &[u64], total: u64, log2_total: f64) -> f64 {
         debug_assert_eq!(counts.iter().sum::<u64>(), total);
         debug_assert!(total < Self::SMALL);
-        if total == 0 {
-            return 0.0;
-        }
         let (mut s, mut bins) = (0.0, 0usize);
         for &c in counts {
             bins += (c > 0) as usize;
-            s += self.xlogx[c as usize & (XLOGX_TABLE - 1)];
+            s += self.small_term(c);
         }
-        if bins <= 1 {
+        self.from_sum(s, bins, total, log2_total)
+    }
+
+    /// The term `c log2 c` of a count below [`ShortEntropy::SMALL`] (taken modulo it), for
+    /// a caller that adds the terms itself: [`ShortEntropy::small`] is
+    /// [`ShortEntropy::from_sum`] of their sum from `0.0` in count order and of the number
+    /// of non-zero counts.
+    #[inline(always)]
+    pub fn small_term(&self, c: u64) -> f64 {
+        self.xlogx[c as usize & (XLOGX_TABLE - 1)]
+    }
+
+    /// The entropy of counts summing to `total` whose terms ([`ShortEntropy::small_term`])
+    /// add up to `s` (from `0.0`, in count order), `bins` of them non-zero.
+    #[inline(always)]
+    pub fn from_sum(&self, s: f64, bins: usize, total: u64, log2_total: f64) -> f64 {
+        if total == 0 || bins <= 1 {
             return 0.0;
         }
         non_negative(log2_total - s / total as f64)

@@ -342,14 +342,24 @@ impl RunCounts {
     /// [`RunCounts::from_tally`]'s [`RunCounts::measures`] and [`RunCounts::states`], in one
     /// pass over the tally without building the counts (a study reduces every run this way).
     pub fn tally_measures(t: &RunTally) -> (RunMeasures, [u64; SensorState::COUNT]) {
+        let e = ShortEntropy::new();
+        // The state counts and H(S)'s terms in one pass over the pairs, in state order (the
+        // order the entropy adds them), so that no count waits in a register or on the
+        // stack; a run too long for the tables (known only at the end) starts again on the
+        // general path.
         let mut states = [0u64; SensorState::COUNT];
         let mut actions = [0u64; Action::COUNT];
+        let (mut state_terms, mut state_bins, mut moves) = (0.0, 0usize, 0u64);
         for (row, n) in t.pairs.chunks_exact(Action::COUNT).zip(&mut states) {
             let row: &[u64; Action::COUNT] = row.try_into().expect("rows of 5");
             for (o, &c) in actions.iter_mut().zip(row) {
                 *o += c;
             }
-            *n = row[0] + row[1] + row[2] + row[3] + row[4];
+            let c = row[0] + row[1] + row[2] + row[3] + row[4];
+            *n = c;
+            moves += c;
+            state_bins += (c > 0) as usize;
+            state_terms += e.small_term(c);
         }
         let r2: &[u64; RewardBinning::R2.bins()] = t.bins[..RewardBinning::R2.bins()]
             .try_into()
@@ -357,18 +367,16 @@ impl RunCounts {
         let positive: u64 = r2[1..].iter().sum();
         let r0 = [r2[0], positive];
         let r1 = [r2[0], r2[1] + r2[2], positive - r2[1] - r2[2]];
-        // Every histogram here has the same total as one of these two (integer sums of the
-        // same counts), so each `log2 n` is looked up once.
-        let moves: u64 = states.iter().sum();
+        // Every other histogram has the total of one of these two (integer sums of the same
+        // counts), so each `log2 n` is looked up once.
         let binned = r2[0] + positive;
         if moves >= ShortEntropy::SMALL || binned >= ShortEntropy::SMALL {
             return Self::tally_measures_long(t);
         }
-        let e = ShortEntropy::new();
         let (log2_moves, log2_binned) = (e.small_log2(moves), e.small_log2(binned));
         let mut m = RunMeasures::default();
         m.0[Measure::TotalReward.index()] = t.total_reward;
-        m.0[Measure::HState.index()] = e.small(&states, moves, log2_moves);
+        m.0[Measure::HState.index()] = e.from_sum(state_terms, state_bins, moves, log2_moves);
         m.0[Measure::HAction.index()] = e.small(&actions, moves, log2_moves);
         m.0[Measure::HR0.index()] = e.small(&r0, binned, log2_binned);
         m.0[Measure::HR1.index()] = e.small(&r1, binned, log2_binned);
