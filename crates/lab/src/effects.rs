@@ -1,8 +1,8 @@
-//! Effect sizes and evaluation power (SPEC §10): the findings decided on the first `r` runs
+//! Effect sizes and evaluation power (model §10): the findings decided on the first `r` runs
 //! of every policy (the power ladder), the learning effect, the cross-fitted rebound and
 //! reward dip with their same-runs (biased) versions, and their statistics over trials.
 //!
-//! A finding decided by SPEC §9's "higher" rule mixes the size of an effect with the number
+//! A finding decided by model §9's "higher" rule mixes the size of an effect with the number
 //! of runs that measured it; the effects here are sizes, in bits (entropies) or points
 //! (total reward).
 //!
@@ -44,7 +44,7 @@ pub enum LadderError {
     },
 }
 
-/// SPEC §10's default ladder for `n` runs per policy: 1, 2, 5 per decade below `n`, then `n`
+/// model §10's default ladder for `n` runs per policy: 1, 2, 5 per decade below `n`, then `n`
 /// itself (`n = 100` → 1, 2, 5, 10, 20, 50, 100; `n = 30` → 1, 2, 5, 10, 20, 30).
 ///
 /// ```
@@ -155,7 +155,7 @@ impl<'a> PolicyRuns<'a> {
     }
 }
 
-/// C1, C2s, C2a, C3, C4, C5, C6 decided as in SPEC §9 on runs `0 … r−1` of every policy
+/// C1, C2s, C2a, C3, C4, C5, C6 decided as in model §9 on runs `0 … r−1` of every policy
 /// (`None`: does not apply). At `r` = the runs per policy this is the trial's own findings.
 pub fn findings_at(policies: &[PolicyRuns], r: usize) -> [Option<bool>; 7] {
     let points: Vec<PolicyPoint> = policies.iter().map(|p| p.point_at(r)).collect();
@@ -268,7 +268,7 @@ impl EffectKind {
         }
     }
 
-    /// The thresholds the signed effect is counted strictly above (SPEC §10: 0, 0.05, 0.1
+    /// The thresholds the signed effect is counted strictly above (model §10: 0, 0.05, 0.1
     /// bits; 0, 10, 50 points).
     pub fn above(self) -> [f64; 3] {
         if self.unit() == "points" {
@@ -289,7 +289,7 @@ impl EffectKind {
     }
 }
 
-/// One effect of one trial: its value and standard error (`None` where SPEC §10 leaves them
+/// One effect of one trial: its value and standard error (`None` where model §10 leaves them
 /// empty: the value with fewer than 2 runs, a cross-fitted standard error with fewer than 2
 /// odd runs). Serialised as `[value, se]`.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -464,7 +464,7 @@ pub struct Beyond {
     pub fraction: f64,
 }
 
-/// One effect over trials (SPEC §10): mean with its 95% CI `mean ± 1.96·sd/√N`, median and
+/// One effect over trials (model §10): mean with its 95% CI `mean ± 1.96·sd/√N`, median and
 /// quartiles (linear interpolation between order statistics), and the fractions of trials
 /// strictly above (and, for learning effects, below) the thresholds.
 #[derive(Debug, Clone, PartialEq, Serialize)]

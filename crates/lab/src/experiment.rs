@@ -1,6 +1,6 @@
-//! The experiment protocol: the learning trial (SPEC §5), frozen-policy evaluation of every
-//! policy of its history (SPEC §6), the measures and predictions (SPEC §7) and the findings
-//! (SPEC §9).
+//! The experiment protocol: the learning trial (model §5), frozen-policy evaluation of every
+//! policy of its history (model §6), the measures and predictions (model §7) and the findings
+//! (model §9).
 
 use std::time::Instant;
 
@@ -479,7 +479,7 @@ pub struct Reproduction {
     pub learning: LearningTrial<Pose>,
     /// Every policy of the history, evaluated, in order.
     pub policies: Vec<EvaluatedPolicy>,
-    /// The findings of SPEC §9 for this trial.
+    /// The findings of model §9 for this trial.
     pub findings: Vec<Finding>,
     /// Time spent.
     pub timings: Timings,

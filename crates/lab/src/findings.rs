@@ -1,4 +1,4 @@
-//! The paper's findings as checks (SPEC §9), defined by the roles of policies rather than by
+//! The paper's findings as checks (model §9), defined by the roles of policies rather than by
 //! their numbers. This is the only implementation: `reproduce`, the report and studies all
 //! call [`decide`].
 

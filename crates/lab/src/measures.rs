@@ -1,4 +1,4 @@
-//! The measures of one run (SPEC §7): plug-in entropy of state, action and binned reward, the
+//! The measures of one run (model §7): plug-in entropy of state, action and binned reward, the
 //! total reward, and the uniform-state predictions. The reward binning rules live here and
 //! nowhere else.
 
@@ -515,7 +515,7 @@ impl RunCounts {
 }
 
 /// The entropies predicted for a policy if the states of `visited` were met uniformly
-/// (paper Figure 6, SPEC §7), in bits.
+/// (paper Figure 6, model §7), in bits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prediction {
     /// Predicted `H(A)`: the entropy of `p̂(a) = (1/|S_u|) Σ_s π(a|s)`.

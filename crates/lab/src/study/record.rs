@@ -41,7 +41,7 @@ pub struct TrialRecord {
     pub unit: u64,
     /// The point (0 for a study).
     pub point: usize,
-    /// The trial index within the point (its SPEC §8 stream index).
+    /// The trial index within the point (its model §8 stream index).
     pub trial: u64,
     /// The first move of the final policy.
     pub settle_move: u64,
@@ -57,10 +57,10 @@ pub struct TrialRecord {
     /// Every policy of the history, in order.
     pub policies: Vec<PolicySummary>,
     /// The findings (in `findings` order) decided on runs `0 … r−1` of every policy, for each
-    /// rung `r` of the point's power ladder below its runs per policy (SPEC §10); the rung at
+    /// rung `r` of the point's power ladder below its runs per policy (model §10); the rung at
     /// the runs per policy is `findings`.
     pub power: Vec<[Option<bool>; 7]>,
-    /// The effects of SPEC §10, in the order of [`crate::effects::EFFECTS`].
+    /// The effects of model §10, in the order of [`crate::effects::EFFECTS`].
     pub effects: [Effect; EFFECT_COUNT],
 }
 

@@ -1,4 +1,4 @@
-//! The greedy rules: which action a state's values make greedy, and the tie rules of SPEC §5.
+//! The greedy rules: which action a state's values make greedy, and the tie rules of model §5.
 
 /// The greedy action of one state for the value-based learners: the largest value, ties kept
 /// on `current` if it is among the maxima, else the first maximum in action order; `None`

@@ -7,7 +7,7 @@
 //! | `explore` | [`Explorer`]: the paper's schedule and ε-greedy |
 //! | `learner` | the [`Learner`] trait the trial driver runs |
 //! | `greedy` | [`greedy_of`] and the paper's positive-value rule: greedy actions and their ties |
-//! | `paper` | [`PaperLearner`]: the paper's one-step Monte Carlo control (SPEC §5) |
+//! | `paper` | [`PaperLearner`]: the paper's one-step Monte Carlo control (model §5) |
 //! | `value_table` | the `Q(s, a)` table of the Monte Carlo and TD learners |
 //! | `monte_carlo` | [`MonteCarloLearner`]: Monte Carlo control with episode returns |
 //! | `td` | [`TdLearner`]: Q-learning, SARSA, expected SARSA |

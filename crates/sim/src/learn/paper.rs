@@ -1,4 +1,4 @@
-//! The paper's learner (SPEC §5): on-policy Monte Carlo control with one-step returns.
+//! The paper's learner (model §5): on-policy Monte Carlo control with one-step returns.
 
 use super::explore::Explorer;
 use super::greedy::{positive_greedy, unrolled_for_five};
@@ -76,7 +76,7 @@ impl PaperLearner {
         self.count[state * self.n_actions + action]
     }
 
-    /// The greedy action for `state` given the current values (SPEC §5 tie rule).
+    /// The greedy action for `state` given the current values (model §5 tie rule).
     pub fn greedy(&self, state: usize) -> Option<usize> {
         let values = &self.q[state * self.n_actions..(state + 1) * self.n_actions];
         let current = self.policy.get(state);

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 use super::explore::Explorer;
 use crate::world::{MAX_COUNT, ParamError};
 
-/// When the learner re-evaluates its greedy policy (a SPEC §5 **Choice**).
+/// When the learner re-evaluates its greedy policy (a model §5 **Choice**).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum UpdateRule {
@@ -23,7 +23,7 @@ pub enum UpdateRule {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum LearnerKind {
-    /// The paper's on-policy Monte Carlo control with one-step values (SPEC §5).
+    /// The paper's on-policy Monte Carlo control with one-step values (model §5).
     #[default]
     Paper,
     /// On-policy Monte Carlo control with returns to the end of the episode.
@@ -67,7 +67,7 @@ impl LearnerKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum ValueEstimate {
-    /// The sample mean of the rewards (the default, SPEC §5).
+    /// The sample mean of the rewards (the default, model §5).
     #[default]
     Mean,
     /// The best reward ever seen after the state-action pair (the paper's wording allows it).

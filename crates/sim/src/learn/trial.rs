@@ -38,7 +38,7 @@ pub struct LearningTrial<I> {
     pub visited: Vec<bool>,
 }
 
-/// Runs one learning trial of `learner` in `env` (SPEC §5): one continuous walk of
+/// Runs one learning trial of `learner` in `env` (model §5): one continuous walk of
 /// `params.moves` moves from the start (the environment is reset with `world_seed`); the
 /// learner chooses each action (for the paper's learner: move `t` explores uniformly when
 /// `t mod episode_length == 0`, otherwise it exploits the policy in effect, RAND states
