@@ -26,6 +26,7 @@
 //! | [`dist`] | empirical distributions over events ([`Dist`], PyInform's `Dist`) |
 //! | [`shannon`] | Shannon functions on distributions in any base (entropy, MI, CMI, KL, cross entropy, pointwise values) |
 //! | [`entropy`](mod@entropy) | entropy estimators over counts and bootstrap confidence intervals |
+//! | [`short_entropy`] | plug-in entropies of many short histograms, the lookup tables fetched once ([`ShortEntropy`](short_entropy::ShortEntropy)) |
 //! | [`streaming`] | a fixed-memory streaming block-count accumulator ([`BlockAccumulator`]) |
 //! | [`separable`] | separable information (average and local): active information plus each source's transfer entropy |
 //! | [`flow`] | information flow between groups of variables given a background (Inform's `inform_information_flow`) |
