@@ -393,8 +393,9 @@ impl RunCounts {
         (counts.measures(), counts.states())
     }
 
-    /// The R2 bin of a reward, for [`rollout_lanes_tally`]: [`RewardBinning::finest_bin`]
-    /// for every input (a test compares them), computed for the lane kernel.
+    /// The R2 bin of a reward, for [`rollout_lanes_tally`]: [`RewardBinning::bin`] of
+    /// [`RewardBinning::R2`] (`⌈r⌉` for `0 ≤ r ≤ 9`, 10 above) for every input (a test
+    /// compares them), computed for the lane kernel.
     ///
     /// The lane loops are compiled for AVX2 and AVX-512, where `f64::ceil` is one
     /// instruction: `⌈r⌉` plus 2^52 holds the integer in its low bits, for four instructions
