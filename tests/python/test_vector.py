@@ -53,3 +53,12 @@ def test_vector_equals_scalar_envs(config, n):
             assert info["t"][i] == inf["t"], where
             ended[i] = bool(want[2] or want[3])
     assert resets == n * (steps // (moves + 1))  # every robot autoreset, several times
+
+
+def test_a_vector_env_too_large_for_memory_is_refused_before_any_robot_is_made():
+    # 10^12 robots are more than a petabyte: a ValueError with the estimate, not an abort of
+    # the interpreter when the lanes are allocated.
+    with pytest.raises(ValueError, match=r"entrobot\.RobotVectorEnv: num_envs = 1000000000000 would take about"):
+        RobotVectorEnv(num_envs=10**12)
+    # A modest one is still made.
+    assert RobotVectorEnv(num_envs=1000).num_envs == 1000

@@ -14,7 +14,7 @@
 use std::mem::size_of;
 use std::path::Path;
 
-use entrobot_sim::lanes::LaneRun;
+use entrobot_sim::lanes::{LaneRun, RobotBatch};
 use entrobot_sim::{LearnerKind, LearningStep, PolicyRecord, Pose, RolloutStep};
 
 use crate::config::{EvaluatedPolicies, ExperimentConfig};
@@ -220,6 +220,26 @@ pub fn python(config: &ExperimentConfig, call: PythonCall) -> Estimate {
                 ..kept
             }
         }
+    }
+}
+
+/// Bytes per robot of `entrobot.RobotVectorEnv` beyond its lanes: its move count and reset
+/// flag in Rust, and on the Python side the arrays a step fills and keeps (observations,
+/// rewards, poses, flags, move counts: about 20 words) and the numpy `Generator` of a robot
+/// reset without a seed (about 0.9 kB, measured with `tracemalloc`).
+const PYTHON_PER_VECTOR_ROBOT: u128 = 1_200;
+
+/// What `entrobot.RobotVectorEnv(num_envs = robots)` holds: every robot's lanes
+/// ([`RobotBatch::BYTES_PER_ROBOT`]) and what the environment keeps per robot beside them.
+/// Only memory is checked (it simulates nothing until stepped).
+pub fn python_vector_env(robots: u64) -> Estimate {
+    Estimate {
+        command: "entrobot.RobotVectorEnv",
+        request: format!("num_envs = {robots}"),
+        moves: 0,
+        memory: BASE_MEMORY
+            + u(robots) * (RobotBatch::BYTES_PER_ROBOT as u128 + PYTHON_PER_VECTOR_ROBOT),
+        output: 0,
     }
 }
 
@@ -437,6 +457,20 @@ mod tests {
             memory: Some((1 << 40, "test")),
             disk: Some(1 << 40),
         }
+    }
+
+    #[test]
+    fn a_vector_environment_is_sized_by_its_robots() {
+        let e = python_vector_env(1024);
+        assert!(check(&e, &roomy(), None).is_ok(), "{e:?}");
+        // 10^12 robots are petabytes: refused with the estimate, before any is made.
+        let e = python_vector_env(1_000_000_000_000);
+        assert!(e.memory > 1_000_000_000_000 * 1_000, "{e:?}");
+        let m = check(&e, &roomy(), None).unwrap_err().0;
+        assert!(
+            m.starts_with("entrobot.RobotVectorEnv: num_envs = 1000000000000 would take about"),
+            "{m}"
+        );
     }
 
     #[test]

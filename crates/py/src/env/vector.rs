@@ -2,6 +2,7 @@
 //! stepped inside Rust by the lane kernel (`entrobot_sim::lanes::RobotBatch`), bit for bit
 //! what one `RobotWorld` per robot would do.
 
+use entrobot_lab::limits::{self, Limits};
 use entrobot_sim::lanes::RobotBatch;
 use entrobot_sim::{Action, RobotWorld, StreamKind, StreamPath, stream_seed};
 use numpy::{PyReadonlyArray1, PyReadwriteArray1};
@@ -44,6 +45,11 @@ impl VecCore {
     fn new(config_json: &str, num_envs: usize, max_moves: u64) -> PyResult<Self> {
         let config = config_of(config_json, "RobotVectorEnv")?;
         let world = RobotWorld::new(&config.world).map_err(value_error)?;
+        // Sized before any robot is made: a ValueError with the estimate where the robots
+        // would not fit this machine's memory, rather than an abort of the interpreter.
+        let limits = Limits::here(true, None);
+        limits::check(&limits::python_vector_env(num_envs as u64), &limits, None)
+            .map_err(value_error)?;
         Ok(VecCore {
             batch: RobotBatch::new(&world, num_envs),
             t: vec![0; num_envs],

@@ -120,6 +120,11 @@ impl RobotBatch {
         }
     }
 
+    /// Bytes of memory each robot takes in the lanes (its pose, heading's cosine and sine,
+    /// sensor state, both streams, last action and reward): what a caller sizing a batch
+    /// before making it counts per robot.
+    pub const BYTES_PER_ROBOT: usize = std::mem::size_of::<Lanes>() / LANES;
+
     /// The number of robots.
     pub fn len(&self) -> usize {
         self.n
