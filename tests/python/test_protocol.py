@@ -466,3 +466,10 @@ def test_same_seed_same_files(tmp_path):
         protocol.evaluate(slippery, [right, to_goal], runs=3, moves=30, seed=9, steps=[0, 10], out=tmp_path / d)
     for name in ["checkpoints.csv", "runs.csv", "summary.csv", "effects.csv", "findings.json"]:
         assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
+
+
+def test_robot_checkpoints_too_large_for_memory_are_refused_before_anything_runs():
+    # Two policies of 10^9 runs keep 2·10^9 runs' measures (over a terabyte): a ValueError
+    # with the estimate, not an abort of the interpreter.
+    with pytest.raises(ValueError, match=r"entrobot\.protocol\.evaluate: 2 policies × evaluation\.runs = 1000000000 would take about"):
+        protocol.evaluate(lambda: entrobot.RobotEnv(), [Policy("rand"), Policy("none=F")], runs=10**9)

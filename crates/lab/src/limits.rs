@@ -243,6 +243,26 @@ pub fn python_vector_env(robots: u64) -> Estimate {
     }
 }
 
+/// What `entrobot.protocol.evaluate` holds for `policies` robot policies on `RobotEnv` (the
+/// lab's checkpoint evaluation): every run of every policy, with its streams, counts and
+/// measures, its row of the checkpoints document and that row's JSON text. Only memory is
+/// checked, as for the other Python functions.
+pub fn python_checkpoints(config: &ExperimentConfig, policies: u64) -> Estimate {
+    let e = &config.evaluation;
+    let per_run = size::<LaneRun<'static>>()
+        + 2 * size::<RunMeasures>()
+        + size::<[u64; 16]>()
+        + size::<[Option<f64>; 6]>()
+        + JSON_PER_RUN;
+    Estimate {
+        command: "entrobot.protocol.evaluate",
+        request: format!("{policies} policies × evaluation.runs = {}", e.runs),
+        moves: u(policies) * u(e.runs) * u(e.moves),
+        memory: BASE_MEMORY + u(policies) * u(e.runs) * per_run,
+        output: 0,
+    }
+}
+
 /// `entrobot study` or `sweep`: `trials` trials of each configuration of `points`, `threads`
 /// trials at a time (each holding its learning moves and its runs' counts and measures).
 pub fn study<'a>(
@@ -457,6 +477,28 @@ mod tests {
             memory: Some((1 << 40, "test")),
             disk: Some(1 << 40),
         }
+    }
+
+    #[test]
+    fn checkpoint_evaluation_is_sized_by_its_policies_and_runs() {
+        let mut c = config();
+        assert!(check(&python_checkpoints(&c, 12), &roomy(), None).is_ok());
+        // 2 policies of 10^9 runs each keep 2·10^9 runs' measures: over a terabyte.
+        c.evaluation.runs = 1_000_000_000;
+        let e = python_checkpoints(&c, 2);
+        assert!(e.memory > 2_000_000_000 * 500, "{e:?}");
+        // Forced, as the Python functions are: the move bound is the command line's.
+        let forced = Limits {
+            force: true,
+            ..roomy()
+        };
+        let m = check(&e, &forced, None).unwrap_err().0;
+        assert!(
+            m.starts_with(
+                "entrobot.protocol.evaluate: 2 policies × evaluation.runs = 1000000000 would take about"
+            ),
+            "{m}"
+        );
     }
 
     #[test]

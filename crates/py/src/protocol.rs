@@ -7,6 +7,7 @@ use std::path::Path;
 
 use entrobot_lab::checkpoints::{self, Analysis, Checkpoints};
 use entrobot_lab::effects::EFFECTS;
+use entrobot_lab::limits::{self, Limits};
 use entrobot_lab::measures::Measure;
 use entrobot_lab::results::Invocation;
 use entrobot_lab::results::checkpoints::{read_checkpoints, write_checkpoints};
@@ -105,6 +106,11 @@ fn protocol_robot(
                 .map_err(|e| value_error(format!("policies[{i}]: {e}")))
         })
         .collect::<PyResult<Vec<_>>>()?;
+    // Sized before anything runs: a ValueError with the estimate where the runs would not
+    // fit this machine's memory, rather than an abort of the interpreter.
+    let limits = Limits::here(true, None);
+    let estimate = limits::python_checkpoints(&config, policies.len() as u64);
+    limits::check(&estimate, &limits, None).map_err(value_error)?;
     let c = py.detach(|| checkpoints::evaluate_robot(&config, trial, &policies, env));
     serde_json::to_string(&c).map_err(value_error)
 }
