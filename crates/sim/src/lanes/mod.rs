@@ -44,7 +44,7 @@ use rand_xoshiro::rand_core::SeedableRng;
 
 use crate::policy::Policy;
 use crate::robot::SensorState;
-use crate::seeding::Stream;
+use crate::seeding::{SPLITMIX_GAMMA, Stream, splitmix64};
 use crate::world::{ForwardStop, RobotWorld};
 
 pub use batch::RobotBatch;
@@ -485,13 +485,8 @@ fn pack(policy: &Policy) -> u64 {
 /// words; a test compares them with the stream's own state).
 #[inline]
 fn words(seed: u64) -> [u64; 4] {
-    let mut x = seed;
-    let w = std::array::from_fn(|_| {
-        x = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = x;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
+    let w = std::array::from_fn(|i| {
+        splitmix64(seed.wrapping_add(SPLITMIX_GAMMA.wrapping_mul(i as u64)))
     });
     if w == [0; 4] {
         // An all-zero seed is replaced by `rand_xoshiro` (never four zero outputs of
