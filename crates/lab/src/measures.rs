@@ -7,7 +7,7 @@ use entrobot_info::short_entropy::ShortEntropy;
 use entrobot_sim::lanes::RunTally;
 use entrobot_sim::{Action, Policy, SensorState};
 
-use crate::stats::Estimate;
+use crate::stats::{Estimate, welford_estimate, welford_step};
 
 /// A binning of the continuous reward.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -175,20 +175,13 @@ impl MeasuresFold {
         self.n += 1;
         let n = self.n as f64;
         for ((mean, m2), &x) in self.mean.iter_mut().zip(&mut self.m2).zip(&run.0) {
-            let d = x - *mean;
-            *mean += d / n;
-            *m2 += d * (x - *mean);
+            welford_step(mean, m2, n, x);
         }
     }
 
     /// [`Welford::estimate`](crate::stats::Welford::estimate) of each measure.
     pub(crate) fn estimates(&self) -> [Estimate; Measure::COUNT] {
-        let n = self.n;
-        std::array::from_fn(|i| Estimate {
-            n,
-            mean: self.mean[i],
-            sd: (n > 1).then(|| (self.m2[i] / (n - 1) as f64).max(0.0).sqrt()),
-        })
+        std::array::from_fn(|i| welford_estimate(self.n, self.mean[i], self.m2[i]))
     }
 }
 

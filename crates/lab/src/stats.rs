@@ -60,19 +60,32 @@ impl Welford {
     /// Adds the next value.
     pub fn push(&mut self, x: f64) {
         self.n += 1;
-        let d = x - self.mean;
-        self.mean += d / self.n as f64;
-        self.m2 += d * (x - self.mean);
+        welford_step(&mut self.mean, &mut self.m2, self.n as f64, x);
     }
 
     /// The estimate of the values pushed so far.
     pub fn estimate(&self) -> Estimate {
-        let (n, mean, m2) = (self.n, self.mean, self.m2);
-        Estimate {
-            n,
-            mean,
-            sd: (n > 1).then(|| (m2 / (n - 1) as f64).max(0.0).sqrt()),
-        }
+        welford_estimate(self.n, self.mean, self.m2)
+    }
+}
+
+/// Welford's update of a running mean and sum of squared deviations by the `n`-th value `x`
+/// (the one place its operations are written: [`Welford`] and the lab's side-by-side folds
+/// take it, so their estimates agree bit for bit).
+#[inline(always)]
+pub(crate) fn welford_step(mean: &mut f64, m2: &mut f64, n: f64, x: f64) {
+    let d = x - *mean;
+    *mean += d / n;
+    *m2 += d * (x - *mean);
+}
+
+/// The estimate of `n` values of running mean `mean` and sum of squared deviations `m2`
+/// ([`welford_step`]'s state).
+pub(crate) fn welford_estimate(n: u64, mean: f64, m2: f64) -> Estimate {
+    Estimate {
+        n,
+        mean,
+        sd: (n > 1).then(|| (m2 / (n - 1) as f64).max(0.0).sqrt()),
     }
 }
 
