@@ -3,7 +3,7 @@
 
 use entrobot_lab::documents;
 use entrobot_lab::experiment::{evaluate_policies, learning_trial, reproduce};
-use entrobot_lab::limits::{self, Limits, PythonCall};
+use entrobot_lab::limits::{self, PythonCall};
 use entrobot_lab::measures::Measure;
 use entrobot_lab::results::reproduce::{Move, run_rows, summary_rows};
 use entrobot_sim::Policy;
@@ -11,16 +11,7 @@ use pyo3::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::config::config_of;
-use crate::errors::value_error;
-
-/// Refuses a request whose estimate ([`limits::python`]) would not fit this machine's memory
-/// (the smaller of `ulimit -v` and the available memory), with the estimate, before anything
-/// is allocated: a `ValueError` rather than an abort of the interpreter.
-fn check_memory(config: &entrobot_lab::ExperimentConfig, call: PythonCall) -> PyResult<()> {
-    // Forced: the move bound is the command line's; no output, so no disk.
-    let limits = Limits::here(true, None);
-    limits::check(&limits::python(config, call), &limits, None).map_err(value_error)
-}
+use crate::errors::{check_memory, value_error};
 
 /// The rows of learning.csv as JSON records (the results schema's [`Move`]).
 fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<Move> {
@@ -32,7 +23,7 @@ fn step_records(trial: &entrobot_sim::LearningTrial<entrobot_sim::Pose>) -> Vec<
 #[pyfunction]
 fn learn(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<String> {
     let config = config_of(config_json, "learn")?;
-    check_memory(&config, PythonCall::Learn)?;
+    check_memory(&limits::python(&config, PythonCall::Learn))?;
     let doc = py.detach(|| {
         let t = learning_trial(&config, trial);
         let mut doc = documents::learning_document(&config, &t);
@@ -48,7 +39,7 @@ fn learn(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<String> {
 fn evaluate(py: Python<'_>, policy: &str, config_json: &str) -> PyResult<String> {
     let policy = Policy::parse_robot(policy).map_err(|e| value_error(format!("policy: {e}")))?;
     let config = config_of(config_json, "evaluate")?;
-    check_memory(&config, PythonCall::Evaluate)?;
+    check_memory(&limits::python(&config, PythonCall::Evaluate))?;
     let doc = py.detach(|| {
         let eval = evaluate_policies(&config, 0, &[(0, &policy)])
             .pop()
@@ -78,7 +69,7 @@ fn evaluate(py: Python<'_>, policy: &str, config_json: &str) -> PyResult<String>
 #[pyfunction]
 fn reproduce_json(py: Python<'_>, config_json: &str, trial: u64) -> PyResult<String> {
     let config = config_of(config_json, "reproduce")?;
-    check_memory(&config, PythonCall::Reproduce)?;
+    check_memory(&limits::python(&config, PythonCall::Reproduce))?;
     let doc = py.detach(|| {
         let rep = reproduce(&config, trial);
         let summary: Vec<Value> = summary_rows(&rep).iter().map(|r| r.to_json()).collect();

@@ -7,7 +7,7 @@ use std::path::Path;
 
 use entrobot_lab::checkpoints::{self, Analysis, Checkpoints};
 use entrobot_lab::effects::EFFECTS;
-use entrobot_lab::limits::{self, Limits};
+use entrobot_lab::limits;
 use entrobot_lab::measures::Measure;
 use entrobot_lab::results::Invocation;
 use entrobot_lab::results::checkpoints::{read_checkpoints, write_checkpoints};
@@ -16,7 +16,7 @@ use pyo3::prelude::*;
 use serde_json::{Map, Value, json};
 
 use crate::config::config_of;
-use crate::errors::value_error;
+use crate::errors::{check_memory, value_error};
 
 fn parse(json_text: &str) -> PyResult<Checkpoints> {
     serde_json::from_str(json_text).map_err(|e| value_error(format!("checkpoints: {e}")))
@@ -108,9 +108,7 @@ fn protocol_robot(
         .collect::<PyResult<Vec<_>>>()?;
     // Sized before anything runs: a ValueError with the estimate where the runs would not
     // fit this machine's memory, rather than an abort of the interpreter.
-    let limits = Limits::here(true, None);
-    let estimate = limits::python_checkpoints(&config, policies.len() as u64);
-    limits::check(&estimate, &limits, None).map_err(value_error)?;
+    check_memory(&limits::python_checkpoints(&config, policies.len() as u64))?;
     let c = py.detach(|| checkpoints::evaluate_robot(&config, trial, &policies, env));
     serde_json::to_string(&c).map_err(value_error)
 }

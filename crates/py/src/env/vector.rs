@@ -2,7 +2,7 @@
 //! stepped inside Rust by the lane kernel (`entrobot_sim::lanes::RobotBatch`), bit for bit
 //! what one `RobotWorld` per robot would do.
 
-use entrobot_lab::limits::{self, Limits};
+use entrobot_lab::limits;
 use entrobot_sim::lanes::RobotBatch;
 use entrobot_sim::{Action, RobotWorld, StreamKind, StreamPath, stream_seed};
 use numpy::{PyReadonlyArray1, PyReadwriteArray1};
@@ -10,7 +10,7 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 use crate::config::config_of;
-use crate::errors::value_error;
+use crate::errors::{check_memory, value_error};
 
 /// `n` robots stepped in one call: the engine of `entrobot.RobotVectorEnv` (autoreset
 /// `NEXT_STEP`: a robot whose episode ended is reset by the next `step`, its action ignored).
@@ -47,9 +47,7 @@ impl VecCore {
         let world = RobotWorld::new(&config.world).map_err(value_error)?;
         // Sized before any robot is made: a ValueError with the estimate where the robots
         // would not fit this machine's memory, rather than an abort of the interpreter.
-        let limits = Limits::here(true, None);
-        limits::check(&limits::python_vector_env(num_envs as u64), &limits, None)
-            .map_err(value_error)?;
+        check_memory(&limits::python_vector_env(num_envs as u64))?;
         Ok(VecCore {
             batch: RobotBatch::new(&world, num_envs),
             t: vec![0; num_envs],
