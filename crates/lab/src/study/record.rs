@@ -237,10 +237,10 @@ pub fn encode_line(value: &impl Serialize) -> String {
 /// Reads a records file line by line, checking every line's checksum and that the units
 /// follow each other from the shard's start. Any damage is an error naming the file and line.
 ///
-/// The records after the header are read, checked and parsed by a thread of their own, a
-/// few batches ahead of the caller (a study's finish aggregates one record while the next
-/// are parsed); the caller sees them, and any error, in file order as a line-by-line read
-/// gives them.
+/// The records after the header are read by a thread of their own, a few batches ahead of
+/// the caller, and each batch's lines are checked and parsed side by side on the rayon pool
+/// (a study's finish aggregates one record while the next are parsed); the caller sees them,
+/// and any error, in file order as a line-by-line read gives them.
 pub struct RecordsReader {
     path: String,
     line_no: u64,
@@ -269,7 +269,8 @@ enum Reading {
 const BATCH: usize = 64;
 const AHEAD: usize = 4;
 
-/// A records file's lines, read and checked one at a time.
+/// A records file's lines, read one at a time and checked (each on its own, so that a batch
+/// of them can be checked and parsed side by side).
 struct Lines {
     path: String,
     reader: BufReader<std::io::Take<File>>,
@@ -277,26 +278,23 @@ struct Lines {
     buf: Vec<u8>,
 }
 
-impl Lines {
-    /// The JSON of the next line, checked; `None` at the end of the file.
-    fn next(&mut self) -> Result<Option<&str>, String> {
-        self.buf.clear();
-        let n = self
-            .reader
-            .read_until(b'\n', &mut self.buf)
-            .map_err(|e| format!("cannot read {}: {e}", self.path))?;
-        if n == 0 {
-            return Ok(None);
-        }
-        self.line_no += 1;
-        let at = || format!("{}:{}", self.path, self.line_no);
-        if self.buf.last() != Some(&b'\n') {
+/// One line as read, end of line included, with its line number.
+struct RawLine {
+    line_no: u64,
+    bytes: Vec<u8>,
+}
+
+impl RawLine {
+    /// The line's JSON, once its end of line, UTF-8 and checksum check.
+    fn json<'a>(&'a self, path: &str) -> Result<&'a str, String> {
+        let at = || format!("{path}:{}", self.line_no);
+        let Some((b'\n', body)) = self.bytes.split_last() else {
             return Err(format!(
                 "{}: truncated record (no end of line): the records file is damaged",
                 at()
             ));
-        }
-        let line = std::str::from_utf8(&self.buf[..n - 1]).map_err(|_| {
+        };
+        let line = std::str::from_utf8(body).map_err(|_| {
             format!(
                 "{}: corrupted record (not UTF-8): the records file is damaged",
                 at()
@@ -314,43 +312,82 @@ impl Lines {
                 at()
             ));
         }
-        Ok(Some(json))
+        Ok(json)
     }
 
-    /// The next record, parsed (not yet checked against the header).
-    fn next_record(&mut self) -> Option<Result<TrialRecord, String>> {
-        let json = match self.next() {
-            Ok(Some(json)) => json,
-            Ok(None) => return None,
-            Err(e) => return Some(Err(e)),
-        };
-        Some(
-            serde_json::from_str(json)
-                .map_err(|e| format!("{}:{}: corrupted record: {e}", self.path, self.line_no)),
-        )
+    /// The line's record, checked and parsed (not yet checked against the header).
+    fn record(&self, path: &str) -> Result<TrialRecord, String> {
+        serde_json::from_str(self.json(path)?)
+            .map_err(|e| format!("{path}:{}: corrupted record: {e}", self.line_no))
+    }
+}
+
+impl Lines {
+    /// The next line as read, `None` at the end of the file.
+    fn next_raw(&mut self) -> Result<Option<RawLine>, String> {
+        let mut bytes = std::mem::take(&mut self.buf);
+        bytes.clear();
+        let n = self
+            .reader
+            .read_until(b'\n', &mut bytes)
+            .map_err(|e| format!("cannot read {}: {e}", self.path))?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.line_no += 1;
+        Ok(Some(RawLine {
+            line_no: self.line_no,
+            bytes,
+        }))
+    }
+
+    /// The JSON of the next line, checked; `None` at the end of the file.
+    fn next(&mut self) -> Result<Option<String>, String> {
+        match self.next_raw()? {
+            None => Ok(None),
+            Some(raw) => {
+                let json = raw.json(&self.path)?.to_string();
+                self.buf = raw.bytes;
+                Ok(Some(json))
+            }
+        }
     }
 
     /// Sends the records in batches until the end of the file (then an empty batch), the
     /// first error (the last record of its batch), `stop`, or a receiver that hangs up.
+    ///
+    /// A batch's lines are read in order, then checked and parsed side by side on the rayon
+    /// pool (parsing is most of a study's finish on one thread); the batch keeps file order
+    /// and ends at its first error, as reading line by line would.
     fn send_all(mut self, to: SyncSender<Vec<Result<TrialRecord, String>>>, stop: &AtomicBool) {
+        use rayon::prelude::*;
         loop {
-            let mut batch = Vec::with_capacity(BATCH);
-            let (mut end, mut failed) = (false, false);
-            while batch.len() < BATCH && !failed {
+            let mut raw = Vec::with_capacity(BATCH);
+            let (mut end, mut failed) = (false, None);
+            while raw.len() < BATCH {
                 if stop.load(Ordering::Relaxed) {
                     return;
                 }
-                match self.next_record() {
-                    None => {
+                match self.next_raw() {
+                    Ok(None) => {
                         end = true;
                         break;
                     }
-                    Some(r) => {
-                        failed = r.is_err();
-                        batch.push(r);
+                    Ok(Some(line)) => raw.push(line),
+                    Err(e) => {
+                        failed = Some(e);
+                        break;
                     }
                 }
             }
+            let mut batch: Vec<Result<TrialRecord, String>> =
+                raw.par_iter().map(|l| l.record(&self.path)).collect();
+            if let Some(first) = batch.iter().position(Result::is_err) {
+                batch.truncate(first + 1);
+            } else if let Some(e) = failed {
+                batch.push(Err(e));
+            }
+            let failed = batch.last().is_some_and(Result::is_err);
             // Reversed, so that the receiver pops the next record off the end.
             batch.reverse();
             if (!batch.is_empty() && to.send(batch).is_err()) || failed {
@@ -390,7 +427,7 @@ impl RecordsReader {
             .next()
             .map_err(StudyError::new)?
             .ok_or_else(|| StudyError::new(format!("{path}: empty records file")))?;
-        let header: Header = serde_json::from_str(text).map_err(|e| {
+        let header: Header = serde_json::from_str(&text).map_err(|e| {
             StudyError::new(format!("{path}:1: not an entrobot records header: {e}"))
         })?;
         if header.format != FORMAT {
@@ -668,5 +705,112 @@ mod tests {
         );
         let back: TrialRecord = serde_json::from_str(json).unwrap();
         assert_eq!(back, rec);
+    }
+
+    /// What the reading thread sends for the records lines `lines` (1-based line numbers
+    /// after a header-less start): every record up to the first damaged line, then its error.
+    fn read_all(lines: &[String]) -> Vec<Result<u64, String>> {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("records.jsonl");
+        std::fs::write(&path, lines.concat()).unwrap();
+        let reader = Lines {
+            path: "r".into(),
+            reader: BufReader::new(std::io::Read::take(File::open(&path).unwrap(), u64::MAX)),
+            line_no: 0,
+            buf: Vec::new(),
+        };
+        let (to, from) = sync_channel(AHEAD);
+        let stop = AtomicBool::new(false);
+        std::thread::scope(|s| {
+            s.spawn(|| reader.send_all(to, &stop));
+            from.iter()
+                .flat_map(|mut batch| {
+                    batch.reverse();
+                    batch
+                })
+                .map(|r| r.map(|rec| rec.unit))
+                .collect()
+        })
+    }
+
+    /// Batches are checked and parsed side by side, but come out in file order and end at
+    /// the first damaged line, as a line-by-line read gives them: damage in the middle of a
+    /// batch, two damaged lines in one batch, damage in a later batch, a cut last line.
+    #[test]
+    fn batches_keep_file_order_and_stop_at_the_first_damage() {
+        let units = 3 * BATCH as u64 + 7;
+        let lines: Vec<String> = (0..units)
+            .map(|u| {
+                encode_line(&TrialRecord {
+                    unit: u,
+                    point: 0,
+                    trial: u,
+                    settle_move: u,
+                    history_len: 2,
+                    final_policy: "0=F".into(),
+                    paper_like: false,
+                    findings: [None; 7],
+                    policies: summaries(&[0, u]),
+                    power: Vec::new(),
+                    effects: Default::default(),
+                })
+            })
+            .collect();
+        let all = read_all(&lines);
+        assert_eq!(all, (0..units).map(Ok).collect::<Vec<_>>());
+
+        let damaged = |at: &[usize]| {
+            let mut l = lines.clone();
+            for &i in at {
+                l[i] = l[i].replacen("\"settle_move\":", "\"settle_move\":1", 1);
+            }
+            read_all(&l)
+        };
+        for at in [
+            vec![5],
+            vec![BATCH + 9, BATCH + 3],
+            vec![2 * BATCH + 40],
+            vec![BATCH - 1],
+            vec![BATCH],
+        ] {
+            let first = *at.iter().min().unwrap();
+            let got = damaged(&at);
+            assert_eq!(got.len(), first + 1, "damage at {at:?}");
+            assert!(
+                got[..first]
+                    .iter()
+                    .enumerate()
+                    .all(|(u, r)| r == &Ok(u as u64))
+            );
+            let e = got[first].as_ref().unwrap_err();
+            assert!(
+                e.starts_with(&format!(
+                    "r:{}: corrupted record (checksum mismatch)",
+                    first + 1
+                )),
+                "{e}"
+            );
+        }
+
+        let mut cut = lines.concat();
+        cut.truncate(cut.len() - 30);
+        let got = {
+            let dir = tempfile::tempdir().unwrap();
+            let path = dir.path().join("records.jsonl");
+            std::fs::write(&path, &cut).unwrap();
+            let one: Vec<String> = std::fs::read_to_string(&path)
+                .unwrap()
+                .split_inclusive('\n')
+                .map(String::from)
+                .collect();
+            read_all(&one)
+        };
+        assert_eq!(got.len(), units as usize);
+        assert!(
+            got[units as usize - 1]
+                .as_ref()
+                .unwrap_err()
+                .contains("truncated record")
+        );
     }
 }
