@@ -164,7 +164,8 @@ pub fn clean_beside(target: &Path) {
 
 /// Runs `f` with signals held off: [`remove_active_staging`] (a signal handler about to exit)
 /// waits until `f` returns — for a short step that must not be cut half-way, such as creating
-/// a study's directory, lock and first records line.
+/// a study's directory, lock and first records line. `f` must not stage files (a
+/// [`Transaction`] takes the same lock, and would wait for it forever).
 pub fn uninterrupted<T>(f: impl FnOnce() -> T) -> T {
     let active = ACTIVE.lock().unwrap_or_else(|e| e.into_inner());
     let made = f();
@@ -178,7 +179,8 @@ pub fn uninterrupted<T>(f: impl FnOnce() -> T) -> T {
 /// old directory is deleted, and if it fails the old one is moved back, so a failure leaves
 /// the old result intact. A signal ([`remove_active_staging`]) waits for the whole swap; a
 /// process killed during it leaves the old directory aside, where the next writer of
-/// `target` restores or removes it ([`clean_beside`]).
+/// `target` restores or removes it ([`clean_beside`]). `make` must not stage files through a
+/// [`Transaction`], which takes the same lock.
 pub fn replace_dir<T, E: From<WriteError>>(
     target: &Path,
     make: impl FnOnce() -> Result<T, E>,
@@ -247,11 +249,7 @@ impl Transaction {
         let (parent, name) = beside(target)?;
         std::fs::create_dir_all(&parent).map_err(io(&parent))?;
         clean_leftovers(&parent, &name, Some(target));
-        Self::start(
-            target,
-            create_staging(&parent, &name)?,
-            Shape::Whole { replace },
-        )
+        Self::start(target, &parent, &name, Shape::Whole { replace })
     }
 
     /// A transaction adding files to the existing directory `target` (replacing same-named
@@ -263,14 +261,22 @@ impl Transaction {
             });
         }
         clean_leftovers(target, ".", None);
-        Self::start(target, create_staging(target, ".")?, Shape::Into)
+        Self::start(target, target, ".", Shape::Into)
     }
 
-    fn start(target: &Path, staging: PathBuf, shape: Shape) -> Result<Transaction, WriteError> {
-        ACTIVE
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .push(staging.clone());
+    /// Creates the staging directory in `parent` and registers it for
+    /// [`remove_active_staging`] under one hold of the lock, so that a signal never finds a
+    /// staging directory created but not yet registered (and so never leaves one).
+    fn start(
+        target: &Path,
+        parent: &Path,
+        prefix: &str,
+        shape: Shape,
+    ) -> Result<Transaction, WriteError> {
+        let mut active = ACTIVE.lock().unwrap_or_else(|e| e.into_inner());
+        let staging = create_staging(parent, prefix)?;
+        active.push(staging.clone());
+        drop(active);
         Ok(Transaction {
             target: target.to_path_buf(),
             staging,
@@ -292,8 +298,17 @@ impl Transaction {
         &self.target
     }
 
-    /// Creates `rel`'s file in the staging directory (and its parent directories).
+    /// Creates `rel`'s file in the staging directory (and its parent directories), holding
+    /// the lock: [`remove_active_staging`] never walks a staging directory while an entry is
+    /// being created in it, and once it has run no entry is created (its lock is never
+    /// released), so a signal leaves no staging directory behind.
     fn create(&mut self, rel: &Path) -> Result<File, WriteError> {
+        let active = ACTIVE.lock().unwrap_or_else(|e| e.into_inner());
+        if !active.contains(&self.staging) {
+            return Err(io(&self.target.join(rel))(std::io::Error::other(
+                "its staging directory was removed",
+            )));
+        }
         let path = self.staging.join(rel);
         if let Some(parent) = rel.parent().filter(|p| !p.as_os_str().is_empty())
             && !self.dirs.iter().any(|d| d == parent)
@@ -303,6 +318,7 @@ impl Transaction {
             self.dirs.push(parent.to_path_buf());
         }
         let f = File::create(&path).map_err(io(&self.target.join(rel)))?;
+        drop(active);
         self.files.push(rel.to_path_buf());
         Ok(f)
     }
