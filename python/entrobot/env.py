@@ -115,6 +115,13 @@ class RobotVectorEnv(VectorEnv):
     def __init__(self, num_envs: int = 1, max_moves: int | None = None, **config: Any) -> None:
         if isinstance(num_envs, bool) or not hasattr(num_envs, "__index__") or int(num_envs) < 1:
             raise ValueError(f"RobotVectorEnv: num_envs = {num_envs!r}: must be an integer ≥ 1")
+        if int(num_envs) >= 2**64:
+            # Past what the extension can even count (it would raise OverflowError converting
+            # it): more robots than any memory holds, refused as the sized ones are.
+            raise ValueError(
+                f"RobotVectorEnv: num_envs = {int(num_envs)}: more robots than any memory holds "
+                "(at least 2**64)"
+            )
         self.num_envs = int(num_envs)
         self.max_moves = _max_moves("RobotVectorEnv", max_moves, config)
         self.config = validated("RobotVectorEnv", config)

@@ -60,5 +60,9 @@ def test_a_vector_env_too_large_for_memory_is_refused_before_any_robot_is_made()
     # the interpreter when the lanes are allocated.
     with pytest.raises(ValueError, match=r"entrobot\.RobotVectorEnv: num_envs = 1000000000000 would take about"):
         RobotVectorEnv(num_envs=10**12)
+    # Past 64 bits: a ValueError too, not the extension's OverflowError.
+    for n in (2**64, 10**30):
+        with pytest.raises(ValueError, match=rf"num_envs = {n}: more robots than any memory holds"):
+            RobotVectorEnv(num_envs=n)
     # A modest one is still made.
     assert RobotVectorEnv(num_envs=1000).num_envs == 1000
