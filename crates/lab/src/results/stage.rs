@@ -304,11 +304,6 @@ impl Transaction {
     /// released), so a signal leaves no staging directory behind.
     fn create(&mut self, rel: &Path) -> Result<File, WriteError> {
         let active = ACTIVE.lock().unwrap_or_else(|e| e.into_inner());
-        if !active.contains(&self.staging) {
-            return Err(io(&self.target.join(rel))(std::io::Error::other(
-                "its staging directory was removed",
-            )));
-        }
         let path = self.staging.join(rel);
         if let Some(parent) = rel.parent().filter(|p| !p.as_os_str().is_empty())
             && !self.dirs.iter().any(|d| d == parent)
