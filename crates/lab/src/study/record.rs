@@ -275,7 +275,6 @@ struct Lines {
     path: String,
     reader: BufReader<std::io::Take<File>>,
     line_no: u64,
-    buf: Vec<u8>,
 }
 
 /// One line as read, end of line included, with its line number.
@@ -325,8 +324,7 @@ impl RawLine {
 impl Lines {
     /// The next line as read, `None` at the end of the file.
     fn next_raw(&mut self) -> Result<Option<RawLine>, String> {
-        let mut bytes = std::mem::take(&mut self.buf);
-        bytes.clear();
+        let mut bytes = Vec::new();
         let n = self
             .reader
             .read_until(b'\n', &mut bytes)
@@ -345,11 +343,7 @@ impl Lines {
     fn next(&mut self) -> Result<Option<String>, String> {
         match self.next_raw()? {
             None => Ok(None),
-            Some(raw) => {
-                let json = raw.json(&self.path)?.to_string();
-                self.buf = raw.bytes;
-                Ok(Some(json))
-            }
+            Some(raw) => Ok(Some(raw.json(&self.path)?.to_string())),
         }
     }
 
@@ -421,7 +415,6 @@ impl RecordsReader {
             path: path.clone(),
             reader: BufReader::new(std::io::Read::take(f, len)),
             line_no: 0,
-            buf: Vec::new(),
         };
         let text = lines
             .next()
@@ -717,7 +710,6 @@ mod tests {
             path: "r".into(),
             reader: BufReader::new(std::io::Read::take(File::open(&path).unwrap(), u64::MAX)),
             line_no: 0,
-            buf: Vec::new(),
         };
         let (to, from) = sync_channel(AHEAD);
         let stop = AtomicBool::new(false);
@@ -792,19 +784,10 @@ mod tests {
             );
         }
 
-        let mut cut = lines.concat();
-        cut.truncate(cut.len() - 30);
-        let got = {
-            let dir = tempfile::tempdir().unwrap();
-            let path = dir.path().join("records.jsonl");
-            std::fs::write(&path, &cut).unwrap();
-            let one: Vec<String> = std::fs::read_to_string(&path)
-                .unwrap()
-                .split_inclusive('\n')
-                .map(String::from)
-                .collect();
-            read_all(&one)
-        };
+        let mut cut = lines.clone();
+        let last = cut.last_mut().unwrap();
+        last.truncate(last.len() - 30);
+        let got = read_all(&cut);
         assert_eq!(got.len(), units as usize);
         assert!(
             got[units as usize - 1]
