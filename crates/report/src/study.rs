@@ -152,44 +152,31 @@ impl Draft {
     fn new(file: &'static str, caption: String, svg: String) -> Draft {
         Draft { file, caption, svg }
     }
+
+    /// The figure, its PNG drawn.
+    fn draw(self) -> Res<StudyFigure> {
+        let Draft { file, caption, svg } = self;
+        let png = svg_to_png(&svg).map_err(|source| StudyReportError::Draw { file, source })?;
+        Ok(StudyFigure {
+            file,
+            caption,
+            svg,
+            png,
+        })
+    }
 }
 
 /// The figures of `drafts`, their PNGs drawn in parallel; a failure is that of the first
-/// draft in `error_order` (indices into `drafts`) that fails.
-fn draw_all(drafts: Vec<Draft>, error_order: &[usize]) -> Res<Vec<StudyFigure>> {
+/// draft that fails.
+fn draw_all(drafts: Vec<Draft>) -> Res<Vec<StudyFigure>> {
     use rayon::prelude::*;
-    let n = drafts.len();
-    let mut pngs: Vec<Result<Vec<u8>, PngError>> =
-        drafts.par_iter().map(|d| svg_to_png(&d.svg)).collect();
-    let failed = error_order
-        .iter()
-        .copied()
-        .chain(0..n)
-        .find(|&i| i < n && pngs[i].is_err());
-    if let Some(i) = failed
-        && let Err(source) = std::mem::replace(&mut pngs[i], Ok(Vec::new()))
-    {
-        return Err(StudyReportError::Draw {
-            file: drafts[i].file,
-            source,
-        });
-    }
-    Ok(drafts
-        .into_iter()
-        .zip(pngs)
-        .map(|(d, png)| StudyFigure {
-            file: d.file,
-            caption: d.caption,
-            svg: d.svg,
-            png: png.unwrap_or_default(),
-        })
-        .collect())
+    let drawn: Vec<Res<StudyFigure>> = drafts.into_par_iter().map(Draft::draw).collect();
+    drawn.into_iter().collect()
 }
 
 impl StudyFigure {
     fn new(file: &'static str, caption: String, svg: String) -> Res<StudyFigure> {
-        let mut all = draw_all(vec![Draft::new(file, caption, svg)], &[])?;
-        Ok(all.remove(0))
+        Draft::new(file, caption, svg).draw()
     }
 
     /// The SVG and the PNG, as paths under the directory with their bytes.
@@ -298,8 +285,12 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
         integer: true,
         from_zero: true,
     };
+    // The power figure first, as its failure was reported first when the figures were drawn
+    // one by one; it is listed last.
     let power = power_figure(dir)?;
-    let mut figures = vec![
+    let with_power = power.is_some();
+    let mut drafts: Vec<Draft> = power.into_iter().collect();
+    drafts.extend([
         Draft::new(
             "study_entropy.svg",
             format!(
@@ -332,10 +323,12 @@ pub fn study_figures(dir: &Path) -> Res<Vec<StudyFigure>> {
                 true,
             ),
         ),
-    ];
-    figures.extend(power);
-    // The power figure's PNG was drawn first when they were drawn one by one.
-    draw_all(figures, &[2, 0, 1])
+    ]);
+    let mut figures = draw_all(drafts)?;
+    if with_power {
+        figures.rotate_left(1);
+    }
+    Ok(figures)
 }
 
 fn findings_table(dir: &Path) -> Res<String> {
